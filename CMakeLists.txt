@@ -1,0 +1,25 @@
+cmake_minimum_required(VERSION 3.13)
+
+find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
+deal_ii_initialize_cached_variables()
+if(NOT CMAKE_BUILD_TYPE MATCHES "^(Debug|Release)$")
+  message(FATAL_ERROR "CMAKE_BUILD_TYPE must be Debug or Release (deal.II's Debian package has both)")
+endif()
+
+project(softpack CXX)
+
+# One library with all the physics, one thin executable.
+file(GLOB_RECURSE SOFTPACK_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/*.cc)
+list(REMOVE_ITEM SOFTPACK_SOURCES ${CMAKE_SOURCE_DIR}/source/main.cc)
+
+add_library(softpack_lib SHARED ${SOFTPACK_SOURCES})
+set_target_properties(softpack_lib PROPERTIES OUTPUT_NAME softpack)
+target_include_directories(softpack_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
+deal_ii_setup_target(softpack_lib)
+
+add_executable(softpack ${CMAKE_SOURCE_DIR}/source/main.cc)
+target_link_libraries(softpack softpack_lib)
+deal_ii_setup_target(softpack)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,133 @@
+#pragma once
+
+#include <string>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace softpack
+{
+  /** @brief The particles of the scene: how many, their sizes, which are soft. */
+  struct ParticleParameters
+  {
+    unsigned int n_particles      = 1000;
+    double       soft_fraction    = 0.0;   // κ, number fraction of soft particles
+    double       mean_diameter    = 0.005; // D̄ [m]
+    double       diameter_spread  = 0.33;  // D uniform in [D̄(1-s), D̄(1+s)]
+    double       density          = 2500.; // ρ [kg/m³]
+    unsigned int seed             = 1;
+    double       initial_fraction = 0.35; // packing fraction of the random gas
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    void        parse_parameters(dealii::ParameterHandler &prm);
+  };
+
+  /** @brief The penalty contact law with Coulomb friction. */
+  struct ContactParameters
+  {
+    double friction_coefficient = 0.1;  // μ
+    double normal_modulus       = 1e10; // k_n [Pa = N/m per m of overlap]
+    double stiffness_ratio      = 0.9;  // k_t / k_n
+    double restitution          = 0.5;  // normal restitution coefficient of a binary collision
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    void        parse_parameters(dealii::ParameterHandler &prm);
+  };
+
+  /** @brief The soft particles' neo-Hookean material (used by the soft-body module). */
+  struct SoftMaterialParameters
+  {
+    double youngs_modulus = 5e6;
+    double poissons_ratio = 0.495;
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    void        parse_parameters(dealii::ParameterHandler &prm);
+  };
+
+  /** @brief Rayleigh damping of the bodies. */
+  struct DampingParameters
+  {
+    double mass_proportional      = 0.7;   // α [1/s]
+    double stiffness_proportional = 0.001; // β [s], soft bodies only
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    void        parse_parameters(dealii::ParameterHandler &prm);
+  };
+
+  /** @brief The compression protocol (SPEC §2) and its jamming criterion. */
+  struct CompressionParameters
+  {
+    enum class WallControl
+    {
+      stress,
+      fixed
+    };
+    WallControl wall_control          = WallControl::stress;
+    double      confining_pressure    = 1e6;  // σ₀ [Pa]
+    double      max_strain_rate       = 5.0;  // ε̇₀ [1/s]
+    double      servo_gain            = 0.05; // fraction of the stress error corrected per step
+    double      stress_tolerance      = 0.01; // |σ_i/σ₀ - 1| allowed at jamming
+    double      kinetic_energy_factor = 1e-6; // KE per particle < factor · k_n δ̄²
+    bool        exclude_rattlers_from_kinetic_energy = true;
+    unsigned int check_interval = 100; // steps between jamming checks
+    std::string  initial_state;        // empty: random gas; else a snapshot to start from
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    void        parse_parameters(dealii::ParameterHandler &prm);
+  };
+
+  /** @brief Explicit time integration. */
+  struct TimeIntegrationParameters
+  {
+    double       safety_factor   = 0.3; // Δt = safety · Δt_crit
+    unsigned int max_steps       = 5000000;
+    double       neighbour_skin  = 0.1; // Verlet skin as a fraction of D̄
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    void        parse_parameters(dealii::ParameterHandler &prm);
+  };
+
+  /** @brief What a run writes and prints. */
+  struct OutputParameters
+  {
+    bool         testing              = false; // no wall-clock output, no progress line
+    double       progress_interval    = 2.0;   // seconds between progress lines
+    unsigned int time_series_interval = 1000;  // steps between CSV rows
+    unsigned int vtu_interval         = 0;     // steps between ParaView frames (0: first and last)
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    void        parse_parameters(dealii::ParameterHandler &prm);
+  };
+
+  /** @brief All parameters of a run, gathered. */
+  struct Parameters
+  {
+    std::string  output_directory = "output";
+    unsigned int n_threads        = 0; // 0: all cores
+
+    ParticleParameters        particles;
+    ContactParameters         contact;
+    SoftMaterialParameters    soft_material;
+    DampingParameters         damping;
+    CompressionParameters     compression;
+    TimeIntegrationParameters time_integration;
+    OutputParameters          output;
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    void        parse_parameters(dealii::ParameterHandler &prm);
+
+    /** Checks what the patterns cannot (strict positivity, capabilities not built yet). */
+    void check(const std::string &file_name) const;
+
+    /**
+     * Reads a prm file; throws InputError with a short message naming the file, the entry,
+     * its value and the allowed range. The returned text is the file's effective content.
+     */
+    static Parameters read(const std::string &file_name, std::string *effective_prm = nullptr);
+
+    /** The parameter manual (`softpack --print-parameters`). */
+    static void print_manual(std::ostream &out);
+  };
+} // namespace softpack

@@ -1,0 +1,52 @@
+#pragma once
+
+#include <softpack/scene/disc_system.h>
+#include <softpack/scene/domain.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace softpack
+{
+  /**
+   * @brief Verlet list of disc pairs within contact distance plus a skin, built from a cell list
+   * in O(N), with the tangential history of each pair carried across rebuilds.
+   *
+   * Pairs are kept sorted by (first, second), first < second. The incidence lists give, for each
+   * disc, its pairs in increasing order, so that forces are gathered per disc in a fixed order
+   * (identical results for any number of threads).
+   */
+  class NeighbourList
+  {
+  public:
+    std::vector<std::uint32_t> first, second; // pair (first < second)
+    std::vector<double>        history;       // tangential spring ξ of each pair
+    std::vector<std::uint32_t> incidence_offset; // size N+1
+    std::vector<std::uint32_t> incidence;        // 2·pair + (disc is the pair's second)
+
+    /** Builds the list for the current positions, keeping the history of pairs that persist. */
+    void build(const DiscSystem &discs, const Domain &domain, double skin);
+
+    /**
+     * Whether some pair may have come within contact distance unseen: twice the largest
+     * non-affine displacement plus the affine approach over the cutoff exceeds the skin.
+     */
+    bool needs_rebuild(const DiscSystem &discs) const;
+
+    /** Records an affine strain of the positions about (c_x, c_y): scale factors s_x, s_y. */
+    void apply_affine(double s_x, double s_y, double c_x, double c_y);
+
+    std::size_t n_pairs() const { return first.size(); }
+    unsigned long n_builds() const { return builds; }
+
+    /** Sets the history of pair (i, j) if it is in the list (for restarts). */
+    void set_history(std::uint32_t i, std::uint32_t j, double xi);
+
+  private:
+    std::vector<double> x_ref, y_ref; // positions at the last build, strained affinely since
+    double              skin_length     = 0;
+    double              cutoff          = 0; // largest pair distance of the list
+    double              affine_strain   = 0; // largest |ε| accumulated since the last build
+    unsigned long       builds          = 0;
+  };
+} // namespace softpack

@@ -1,0 +1,83 @@
+#pragma once
+
+#include <softpack/analysis/contact_network.h>
+#include <softpack/contact/contact_law.h>
+#include <softpack/contact/neighbour_list.h>
+#include <softpack/scene/disc_system.h>
+#include <softpack/scene/domain.h>
+
+#include <array>
+#include <vector>
+
+namespace softpack
+{
+  /**
+   * @brief Explicit DEM of rigid discs between four walls: velocity Verlet, forces from the
+   * contact law through a Verlet list, and an optional affine strain of the whole scene per step.
+   *
+   * Velocities are peculiar velocities (relative to the affine flow), as with LAMMPS' `remap x`:
+   * the affine strain moves positions and walls, not velocities.
+   */
+  class DemSolver
+  {
+  public:
+    DemSolver(DiscSystem &discs,
+              Domain &    domain,
+              const ContactLaw &law,
+              double      mass_damping, // α [1/s]
+              double      time_step,
+              double      skin);
+
+    /** Builds the neighbour list and the forces of the initial state. */
+    void initialise();
+
+    /** The same, with the tangential springs of a saved state, pair by pair. */
+    void initialise(const std::vector<std::uint32_t> &first,
+                    const std::vector<std::uint32_t> &second,
+                    const std::vector<double> &       history);
+
+    /**
+     * One step; the scene is strained affinely about the domain centre at the given rates
+     * (compression positive) over the step.
+     */
+    void step(double strain_rate_x = 0, double strain_rate_y = 0);
+
+    double time_step() const { return dt; }
+
+    /** Sum of the normal forces on each wall (left, right, bottom, top), from the last step. */
+    const std::array<double, 4> &wall_forces() const { return wall_force; }
+
+    /** σ_xx, σ_yy from the walls: mean wall force per unit wall length. */
+    double wall_stress_xx() const;
+    double wall_stress_yy() const;
+
+    /** Affine stiffnesses dσ_xx/dε_x, dσ_yy/dε_y of the contacts (for the stress servo). */
+    double affine_stiffness_xx() const { return stiffness[0]; }
+    double affine_stiffness_yy() const { return stiffness[1]; }
+
+    /** Kinetic energy (translation and rotation) of each disc. */
+    std::vector<double> kinetic_energies() const;
+
+    /** The force-bearing contacts now (overlap > 0 and normal force > 0). */
+    ContactNetwork network() const;
+
+    NeighbourList &      neighbours() { return list; }
+    const NeighbourList &neighbours() const { return list; }
+
+  private:
+    void compute_forces();
+
+    DiscSystem &discs;
+    Domain &    domain;
+    ContactLaw  law;
+    double      alpha;
+    double      dt;
+    double      skin;
+
+    NeighbourList list;
+    // Per pair: force on the second disc, torques on the first and the second.
+    std::vector<double> pair_fx, pair_fy, pair_tq_first, pair_tq_second;
+    std::array<double, 4> wall_force{};
+    std::array<double, 2> stiffness{};
+  };
+} // namespace softpack

@@ -1,0 +1,46 @@
+#pragma once
+
+#include <softpack/analysis/contact_network.h>
+#include <softpack/scene/disc_system.h>
+#include <softpack/scene/domain.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace softpack
+{
+  class NeighbourList;
+
+  /**
+   * @brief A state saved in HDF5 (`final.h5`, checkpoints): bodies, walls, the contact network
+   * with points and forces, and the tangential histories, so that a run can restart from it
+   * and `softpack analyse` can read it. Layout in doc/user-guide.md.
+   */
+  struct Snapshot
+  {
+    DiscSystem     discs; // positions, velocities, radii, soft flags (masses from density)
+    Domain         domain;
+    ContactNetwork network;
+    std::vector<std::uint32_t> history_first, history_second;
+    std::vector<double>        history;
+    double        time    = 0;
+    unsigned long step    = 0;
+    double        density = 0;
+    std::string   parameters; // the prm text of the run that wrote it
+  };
+
+  /** Writes atomically: to PATH.tmp, then renamed. */
+  void write_snapshot(const std::string &path,
+                      const DiscSystem & discs,
+                      const Domain &     domain,
+                      const ContactNetwork &network,
+                      const NeighbourList & neighbours,
+                      double             time,
+                      unsigned long      step,
+                      double             density,
+                      const std::string &parameters);
+
+  /** Reads a snapshot; throws InputError if the file is missing or is not a softpack snapshot. */
+  Snapshot read_snapshot(const std::string &path);
+} // namespace softpack

@@ -1,0 +1,18 @@
+#include <softpack/app/commands.h>
+#include <softpack/io/network_csv.h>
+#include <softpack/io/snapshot.h>
+
+#include <iostream>
+
+namespace softpack
+{
+  int export_command(const std::string &snapshot, const std::string &directory)
+  {
+    const Snapshot s = read_snapshot(snapshot);
+    write_network_csv(s.network, directory);
+    std::cout << "wrote " << directory << "/particles.csv (" << s.network.bodies.size()
+              << " bodies) and " << directory << "/contacts.csv (" << s.network.contacts.size()
+              << " contacts)" << std::endl;
+    return 0;
+  }
+} // namespace softpack

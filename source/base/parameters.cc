@@ -1,0 +1,337 @@
+#include <softpack/base/input_error.h>
+#include <softpack/base/parameters.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <regex>
+#include <sstream>
+
+namespace softpack
+{
+  using dealii::ParameterHandler;
+  using dealii::Patterns::Bool;
+  using dealii::Patterns::Double;
+  using dealii::Patterns::Integer;
+  using dealii::Patterns::Selection;
+
+  namespace
+  {
+    constexpr double max_double = std::numeric_limits<double>::max();
+
+    // The long deal.II exception text reduced to its "Additional information" in one line.
+    std::string short_message(const std::string &what)
+    {
+      std::string text      = what;
+      const auto  info      = text.find("Additional information:");
+      if (info != std::string::npos)
+        text = text.substr(info + std::string("Additional information:").size());
+      const auto trace = text.find("Stacktrace:");
+      if (trace != std::string::npos)
+        text = text.substr(0, trace);
+      text = std::regex_replace(text, std::regex("[\\s]+"), " ");
+      text = std::regex_replace(text, std::regex("^ | $"), "");
+      text = std::regex_replace(text, std::regex("1\\.79769e\\+308"), "inf");
+      text = std::regex_replace(text, std::regex("MAX_DOUBLE"), "inf");
+      return text;
+    }
+
+    void require_positive(const double       value,
+                          const std::string &entry,
+                          const std::string &file)
+    {
+      if (!(value > 0.))
+        {
+          std::ostringstream s;
+          s << file << ": the entry '" << entry << "' = " << value
+            << " is out of range: it must be > 0";
+          throw InputError(s.str());
+        }
+    }
+  } // namespace
+
+  void ParticleParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Particles");
+    prm.declare_entry("Number of particles", "1000", Integer(1, 10000000),
+                      "Number of particles N_p.");
+    prm.declare_entry("Soft fraction", "0.0", Double(0, 1),
+                      "Number fraction κ of soft particles, in [0, 1].");
+    prm.declare_entry("Mean diameter", "0.005", Double(0, max_double),
+                      "Mean diameter D̄ [m] (> 0).");
+    prm.declare_entry("Diameter spread", "0.33", Double(0, 0.99),
+                      "Diameters are uniform in [D̄(1-s), D̄(1+s)]; s in [0, 0.99].");
+    prm.declare_entry("Density", "2500", Double(0, max_double),
+                      "Particle density ρ [kg/m³] (> 0); masses are per unit thickness, ρ·area.");
+    prm.declare_entry("Seed", "1", Integer(0),
+                      "Seed of the random generator (placement, sizes, which are soft).");
+    prm.declare_entry("Initial packing fraction", "0.35", Double(0.01, 0.5),
+                      "Packing fraction of the random gas the compression starts from "
+                      "(random sequential addition, in [0.01, 0.5]).");
+    prm.leave_subsection();
+  }
+
+  void ParticleParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Particles");
+    n_particles      = prm.get_integer("Number of particles");
+    soft_fraction    = prm.get_double("Soft fraction");
+    mean_diameter    = prm.get_double("Mean diameter");
+    diameter_spread  = prm.get_double("Diameter spread");
+    density          = prm.get_double("Density");
+    seed             = prm.get_integer("Seed");
+    initial_fraction = prm.get_double("Initial packing fraction");
+    prm.leave_subsection();
+  }
+
+  void ContactParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Contact");
+    prm.declare_entry("Friction coefficient", "0.1", Double(0, max_double),
+                      "Coulomb friction coefficient μ between particles (walls are frictionless), >= 0.");
+    prm.declare_entry("Normal contact modulus", "1e10", Double(0, max_double),
+                      "Penalty modulus k_n [Pa]: normal force per unit thickness per unit overlap (> 0).");
+    prm.declare_entry("Stiffness ratio", "0.9", Double(0, 10),
+                      "Tangential to normal stiffness ratio k_t/k_n, in [0, 10].");
+    prm.declare_entry("Restitution coefficient", "0.5", Double(0.01, 1),
+                      "Normal restitution coefficient e_n of a binary collision, in [0.01, 1]; sets the "
+                      "viscous normal contact damping (1 = none).");
+    prm.leave_subsection();
+  }
+
+  void ContactParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Contact");
+    friction_coefficient = prm.get_double("Friction coefficient");
+    normal_modulus       = prm.get_double("Normal contact modulus");
+    stiffness_ratio      = prm.get_double("Stiffness ratio");
+    restitution          = prm.get_double("Restitution coefficient");
+    prm.leave_subsection();
+  }
+
+  void SoftMaterialParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Soft material");
+    prm.declare_entry("Young's modulus", "5e6", Double(0, max_double),
+                      "Young's modulus E of the soft particles [Pa] (> 0).");
+    prm.declare_entry("Poisson's ratio", "0.495", Double(-0.99, 0.4999),
+                      "Poisson's ratio ν of the soft particles, in [-0.99, 0.4999].");
+    prm.leave_subsection();
+  }
+
+  void SoftMaterialParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Soft material");
+    youngs_modulus = prm.get_double("Young's modulus");
+    poissons_ratio = prm.get_double("Poisson's ratio");
+    prm.leave_subsection();
+  }
+
+  void DampingParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Damping");
+    prm.declare_entry("Mass-proportional damping", "0.7", Double(0, max_double),
+                      "Rayleigh α [1/s]: a force -α m v on every body, >= 0.");
+    prm.declare_entry("Stiffness-proportional damping", "0.001", Double(0, max_double),
+                      "Rayleigh β [s] of the soft bodies' internal forces, >= 0 "
+                      "(hard discs are damped at their contacts instead: see Contact/Restitution coefficient).");
+    prm.leave_subsection();
+  }
+
+  void DampingParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Damping");
+    mass_proportional      = prm.get_double("Mass-proportional damping");
+    stiffness_proportional = prm.get_double("Stiffness-proportional damping");
+    prm.leave_subsection();
+  }
+
+  void CompressionParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Compression");
+    prm.declare_entry("Wall control", "stress", Selection("stress|fixed"),
+                      "stress: shrink the domain affinely, then hold the walls at the confining pressure "
+                      "until jammed; fixed: walls stay where they are for Maximum number of steps.");
+    prm.declare_entry("Confining pressure", "1e6", Double(0, max_double),
+                      "Confining pressure σ₀ [Pa] (> 0).");
+    prm.declare_entry("Maximum strain rate", "5", Double(0, max_double),
+                      "Largest compression rate ε̇₀ [1/s] (> 0); the inertial number is I = ε̇ D̄ √(ρ/σ₀).");
+    prm.declare_entry("Servo gain", "0.05", Double(0, 1),
+                      "Fraction of the wall-stress error the servo corrects per step, through the "
+                      "packing's affine stiffness; in (0, 1].");
+    prm.declare_entry("Stress tolerance", "0.01", Double(0, 1),
+                      "Jammed only when both principal stresses are within this relative tolerance of σ₀.");
+    prm.declare_entry("Kinetic energy factor", "1e-6", Double(0, max_double),
+                      "Jammed only when the kinetic energy per particle is below this factor times k_n δ̄².");
+    prm.declare_entry("Rattlers in kinetic energy", "exclude", Selection("exclude|include"),
+                      "exclude: the kinetic-energy criterion averages over the non-rattlers only "
+                      "(rattlers are caged, barely damped, and hold most of what is left); include: over all.");
+    prm.declare_entry("Check interval", "100", Integer(1),
+                      "Steps between two evaluations of the jamming criterion.");
+    prm.declare_entry("Initial state", "", dealii::Patterns::Anything(),
+                      "Empty: start from a random gas; otherwise a snapshot (final.h5) to start from.");
+    prm.leave_subsection();
+  }
+
+  void CompressionParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Compression");
+    wall_control = prm.get("Wall control") == "stress" ? WallControl::stress : WallControl::fixed;
+    confining_pressure    = prm.get_double("Confining pressure");
+    max_strain_rate       = prm.get_double("Maximum strain rate");
+    servo_gain            = prm.get_double("Servo gain");
+    stress_tolerance      = prm.get_double("Stress tolerance");
+    kinetic_energy_factor = prm.get_double("Kinetic energy factor");
+    exclude_rattlers_from_kinetic_energy = prm.get("Rattlers in kinetic energy") == "exclude";
+    check_interval = prm.get_integer("Check interval");
+    initial_state  = prm.get("Initial state");
+    prm.leave_subsection();
+  }
+
+  void TimeIntegrationParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Time integration");
+    prm.declare_entry("Safety factor", "0.3", Double(0, 1),
+                      "Time step over the critical step of the stiffest contact (two smallest discs), in (0, 1].");
+    prm.declare_entry("Maximum number of steps", "5000000", Integer(1),
+                      "A run stops here with jammed: false if it has not jammed.");
+    prm.declare_entry("Neighbour skin", "0.1", Double(0, 2),
+                      "Verlet-list skin as a fraction of D̄, in (0, 2].");
+    prm.leave_subsection();
+  }
+
+  void TimeIntegrationParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Time integration");
+    safety_factor  = prm.get_double("Safety factor");
+    max_steps      = prm.get_integer("Maximum number of steps");
+    neighbour_skin = prm.get_double("Neighbour skin");
+    prm.leave_subsection();
+  }
+
+  void OutputParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Output");
+    prm.declare_entry("Testing", "false", Bool(),
+                      "true: no progress line and no wall-clock figures on screen (for reference outputs).");
+    prm.declare_entry("Progress interval", "2", Double(0, max_double),
+                      "Seconds of wall time between two progress lines.");
+    prm.declare_entry("Time series interval", "1000", Integer(1),
+                      "Steps between two rows of time_series.csv.");
+    prm.declare_entry("ParaView interval", "0", Integer(0),
+                      "Steps between two ParaView frames (0: the first and the last state only).");
+    prm.leave_subsection();
+  }
+
+  void OutputParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Output");
+    testing              = prm.get_bool("Testing");
+    progress_interval    = prm.get_double("Progress interval");
+    time_series_interval = prm.get_integer("Time series interval");
+    vtu_interval         = prm.get_integer("ParaView interval");
+    prm.leave_subsection();
+  }
+
+  void Parameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.declare_entry("Output directory", "output", dealii::Patterns::Anything(),
+                      "Directory the run writes into (created if missing).");
+    prm.declare_entry("Number of threads", "0", Integer(0, 1024),
+                      "Threads of the step loop (0: all cores). Results do not depend on it.");
+    ParticleParameters::declare_parameters(prm);
+    ContactParameters::declare_parameters(prm);
+    SoftMaterialParameters::declare_parameters(prm);
+    DampingParameters::declare_parameters(prm);
+    CompressionParameters::declare_parameters(prm);
+    TimeIntegrationParameters::declare_parameters(prm);
+    OutputParameters::declare_parameters(prm);
+  }
+
+  void Parameters::parse_parameters(ParameterHandler &prm)
+  {
+    output_directory = prm.get("Output directory");
+    n_threads        = prm.get_integer("Number of threads");
+    particles.parse_parameters(prm);
+    contact.parse_parameters(prm);
+    soft_material.parse_parameters(prm);
+    damping.parse_parameters(prm);
+    compression.parse_parameters(prm);
+    time_integration.parse_parameters(prm);
+    output.parse_parameters(prm);
+  }
+
+  void Parameters::check(const std::string &file) const
+  {
+    require_positive(particles.mean_diameter, "Particles/Mean diameter", file);
+    require_positive(particles.density, "Particles/Density", file);
+    require_positive(contact.normal_modulus, "Contact/Normal contact modulus", file);
+    require_positive(soft_material.youngs_modulus, "Soft material/Young's modulus", file);
+    require_positive(compression.confining_pressure, "Compression/Confining pressure", file);
+    require_positive(compression.max_strain_rate, "Compression/Maximum strain rate", file);
+    require_positive(compression.servo_gain, "Compression/Servo gain", file);
+    require_positive(time_integration.safety_factor, "Time integration/Safety factor", file);
+    require_positive(time_integration.neighbour_skin, "Time integration/Neighbour skin", file);
+    if (output_directory.empty())
+      throw InputError(file + ": the entry 'Output directory' is empty: name a directory");
+    if (particles.soft_fraction > 0.)
+      {
+        std::ostringstream s;
+        s << file << ": the entry 'Particles/Soft fraction' = " << particles.soft_fraction
+          << " asks for soft particles, which this version cannot simulate yet "
+             "(soft bodies are being built); allowed here: 0";
+        throw InputError(s.str());
+      }
+    if (!compression.initial_state.empty() && !std::filesystem::exists(compression.initial_state))
+      throw InputError(file + ": the entry 'Compression/Initial state' names '" +
+                       compression.initial_state + "', which does not exist");
+  }
+
+  Parameters Parameters::read(const std::string &file_name, std::string *effective_prm)
+  {
+    const std::string shown = std::filesystem::path(file_name).filename().string();
+    if (!std::filesystem::exists(file_name))
+      throw InputError("the parameter file '" + file_name + "' does not exist");
+    {
+      std::ifstream probe(file_name);
+      if (!probe)
+        throw InputError("the parameter file '" + file_name + "' cannot be read");
+    }
+
+    ParameterHandler prm;
+    declare_parameters(prm);
+    try
+      {
+        prm.parse_input(file_name);
+      }
+    catch (const dealii::ExceptionBase &e)
+      {
+        std::string m = short_message(e.what());
+        // deal.II names the file with its full path: keep the user's name only.
+        m = std::regex_replace(m, std::regex("of file <[^>]*>"), "of file <" + shown + ">");
+        throw InputError(m);
+      }
+
+    Parameters p;
+    p.parse_parameters(prm);
+    p.check(shown);
+    if (effective_prm)
+      {
+        std::ostringstream s;
+        prm.print_parameters(s, ParameterHandler::ShortPRM);
+        *effective_prm = s.str();
+      }
+    return p;
+  }
+
+  void Parameters::print_manual(std::ostream &out)
+  {
+    ParameterHandler prm;
+    declare_parameters(prm);
+    prm.print_parameters(out,
+                         static_cast<ParameterHandler::OutputStyle>(ParameterHandler::PRM |
+                                                                    ParameterHandler::KeepDeclarationOrder));
+  }
+} // namespace softpack

@@ -1,0 +1,141 @@
+#include <softpack/contact/neighbour_list.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace softpack
+{
+  void NeighbourList::build(const DiscSystem &discs, const Domain &domain, const double skin)
+  {
+    const std::size_t n     = discs.size();
+    const double      r_max = n ? *std::max_element(discs.radius.begin(), discs.radius.end()) : 0;
+    skin_length             = skin;
+    cutoff                  = 2 * r_max + skin;
+
+    // Cell list over the domain (discs slightly past a wall go to the edge cells).
+    const int    nx = std::max(1, static_cast<int>(domain.width() / cutoff));
+    const int    ny = std::max(1, static_cast<int>(domain.height() / cutoff));
+    const double hx = domain.width() / nx, hy = domain.height() / ny;
+    auto         cell_of = [&](std::size_t i) {
+      const int cx = std::clamp(static_cast<int>((discs.x[i] - domain.x_min) / hx), 0, nx - 1);
+      const int cy = std::clamp(static_cast<int>((discs.y[i] - domain.y_min) / hy), 0, ny - 1);
+      return cy * nx + cx;
+    };
+    std::vector<std::uint32_t> cell_start(static_cast<std::size_t>(nx) * ny + 1, 0), cell_of_disc(n);
+    for (std::size_t i = 0; i < n; ++i)
+      ++cell_start[(cell_of_disc[i] = cell_of(i)) + 1];
+    for (std::size_t c = 1; c < cell_start.size(); ++c)
+      cell_start[c] += cell_start[c - 1];
+    std::vector<std::uint32_t> cell_discs(n);
+    {
+      std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
+      for (std::size_t i = 0; i < n; ++i)
+        cell_discs[fill[cell_of_disc[i]]++] = i;
+    }
+
+    std::vector<std::uint32_t> new_first, new_second, candidates;
+    new_first.reserve(first.size() + n);
+    new_second.reserve(first.size() + n);
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        candidates.clear();
+        const int cx = cell_of_disc[i] % nx, cy = cell_of_disc[i] / nx;
+        for (int b = std::max(0, cy - 1); b <= std::min(ny - 1, cy + 1); ++b)
+          for (int a = std::max(0, cx - 1); a <= std::min(nx - 1, cx + 1); ++a)
+            {
+              const int c = b * nx + a;
+              for (std::uint32_t k = cell_start[c]; k < cell_start[c + 1]; ++k)
+                {
+                  const std::uint32_t j = cell_discs[k];
+                  if (j <= i)
+                    continue;
+                  const double dx = discs.x[j] - discs.x[i], dy = discs.y[j] - discs.y[i];
+                  const double s  = discs.radius[i] + discs.radius[j] + skin;
+                  if (dx * dx + dy * dy < s * s)
+                    candidates.push_back(j);
+                }
+            }
+        std::sort(candidates.begin(), candidates.end());
+        for (const auto j : candidates)
+          {
+            new_first.push_back(i);
+            new_second.push_back(j);
+          }
+      }
+
+    // Carry the history over: both lists are sorted by (first, second).
+    std::vector<double> new_history(new_first.size(), 0.0);
+    for (std::size_t a = 0, b = 0; a < first.size() && b < new_first.size();)
+      {
+        if (first[a] == new_first[b] && second[a] == new_second[b])
+          new_history[b++] = history[a++];
+        else if (first[a] < new_first[b] || (first[a] == new_first[b] && second[a] < new_second[b]))
+          ++a;
+        else
+          ++b;
+      }
+    first.swap(new_first);
+    second.swap(new_second);
+    history.swap(new_history);
+
+    // Incidence lists: pairs of each disc in increasing pair order.
+    incidence_offset.assign(n + 1, 0);
+    for (std::size_t p = 0; p < first.size(); ++p)
+      {
+        ++incidence_offset[first[p] + 1];
+        ++incidence_offset[second[p] + 1];
+      }
+    for (std::size_t i = 1; i <= n; ++i)
+      incidence_offset[i] += incidence_offset[i - 1];
+    incidence.resize(2 * first.size());
+    std::vector<std::uint32_t> fill(incidence_offset.begin(), incidence_offset.end() - 1);
+    for (std::size_t p = 0; p < first.size(); ++p)
+      {
+        incidence[fill[first[p]]++]  = 2 * p;
+        incidence[fill[second[p]]++] = 2 * p + 1;
+      }
+
+    x_ref         = discs.x;
+    y_ref         = discs.y;
+    affine_strain = 0;
+    ++builds;
+  }
+
+  bool NeighbourList::needs_rebuild(const DiscSystem &discs) const
+  {
+    if (x_ref.size() != discs.size())
+      return true;
+    double max_d2 = 0;
+    for (std::size_t i = 0; i < discs.size(); ++i)
+      {
+        const double dx = discs.x[i] - x_ref[i], dy = discs.y[i] - y_ref[i];
+        max_d2          = std::max(max_d2, dx * dx + dy * dy);
+      }
+    return 2 * std::sqrt(max_d2) + affine_strain * cutoff > skin_length;
+  }
+
+  void NeighbourList::apply_affine(const double s_x, const double s_y, const double c_x, const double c_y)
+  {
+    for (std::size_t i = 0; i < x_ref.size(); ++i)
+      {
+        x_ref[i] = c_x + (x_ref[i] - c_x) * s_x;
+        y_ref[i] = c_y + (y_ref[i] - c_y) * s_y;
+      }
+    affine_strain += std::max(std::abs(1 - s_x), std::abs(1 - s_y));
+  }
+
+  void NeighbourList::set_history(const std::uint32_t i, const std::uint32_t j, const double xi)
+  {
+    const std::uint32_t a = std::min(i, j), b = std::max(i, j);
+    const auto          begin = std::lower_bound(first.begin(), first.end(), a);
+    for (auto it = begin; it != first.end() && *it == a; ++it)
+      {
+        const std::size_t p = it - first.begin();
+        if (second[p] == b)
+          {
+            history[p] = (i < j) ? xi : -xi;
+            return;
+          }
+      }
+  }
+} // namespace softpack

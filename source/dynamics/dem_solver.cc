@@ -1,0 +1,269 @@
+#include <softpack/base/parallel.h>
+#include <softpack/dynamics/dem_solver.h>
+
+#include <cmath>
+
+namespace softpack
+{
+  namespace
+  {
+    constexpr std::size_t chunk_size = 512;
+  }
+
+  DemSolver::DemSolver(DiscSystem &d,
+                       Domain &    dom,
+                       const ContactLaw &l,
+                       const double mass_damping,
+                       const double time_step,
+                       const double s)
+    : discs(d)
+    , domain(dom)
+    , law(l)
+    , alpha(mass_damping)
+    , dt(time_step)
+    , skin(s)
+  {}
+
+  void DemSolver::initialise()
+  {
+    list.build(discs, domain, skin);
+    compute_forces();
+  }
+
+  void DemSolver::initialise(const std::vector<std::uint32_t> &first,
+                             const std::vector<std::uint32_t> &second,
+                             const std::vector<double> &       history)
+  {
+    list.build(discs, domain, skin);
+    for (std::size_t k = 0; k < history.size(); ++k)
+      list.set_history(first[k], second[k], history[k]);
+    compute_forces();
+  }
+
+  void DemSolver::step(const double rate_x, const double rate_y)
+  {
+    const double half = 0.5 * dt;
+    const std::size_t n = discs.size();
+
+    // Kick and drift.
+    parallel::for_each_chunk(n, chunk_size, [&](std::size_t, std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i)
+        {
+          discs.vx[i] += half * discs.fx[i] * discs.inv_mass[i];
+          discs.vy[i] += half * discs.fy[i] * discs.inv_mass[i];
+          discs.omega[i] += half * discs.torque[i] * discs.inv_inertia[i];
+          discs.x[i] += dt * discs.vx[i];
+          discs.y[i] += dt * discs.vy[i];
+          discs.theta[i] += dt * discs.omega[i];
+        }
+    });
+
+    // Affine strain of positions and walls about the centre.
+    if (rate_x != 0 || rate_y != 0)
+      {
+        const double sx = 1 - rate_x * dt, sy = 1 - rate_y * dt;
+        const double cx = domain.centre_x(), cy = domain.centre_y();
+        for (std::size_t i = 0; i < n; ++i)
+          {
+            discs.x[i] = cx + (discs.x[i] - cx) * sx;
+            discs.y[i] = cy + (discs.y[i] - cy) * sy;
+          }
+        domain.x_min = cx + (domain.x_min - cx) * sx;
+        domain.x_max = cx + (domain.x_max - cx) * sx;
+        domain.y_min = cy + (domain.y_min - cy) * sy;
+        domain.y_max = cy + (domain.y_max - cy) * sy;
+        list.apply_affine(sx, sy, cx, cy);
+      }
+
+    if (list.needs_rebuild(discs))
+      list.build(discs, domain, skin);
+
+    compute_forces();
+
+    // Second kick.
+    parallel::for_each_chunk(n, chunk_size, [&](std::size_t, std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i)
+        {
+          discs.vx[i] += half * discs.fx[i] * discs.inv_mass[i];
+          discs.vy[i] += half * discs.fy[i] * discs.inv_mass[i];
+          discs.omega[i] += half * discs.torque[i] * discs.inv_inertia[i];
+        }
+    });
+  }
+
+  void DemSolver::compute_forces()
+  {
+    const std::size_t n_pairs = list.n_pairs();
+    pair_fx.resize(n_pairs);
+    pair_fy.resize(n_pairs);
+    pair_tq_first.resize(n_pairs);
+    pair_tq_second.resize(n_pairs);
+
+    // Pair forces, with the affine stiffness summed per chunk.
+    std::vector<std::array<double, 2>> chunk_stiffness(parallel::n_chunks(n_pairs, chunk_size));
+    parallel::for_each_chunk(n_pairs, chunk_size, [&](std::size_t c, std::size_t b, std::size_t e) {
+      double kxx = 0, kyy = 0;
+      for (std::size_t p = b; p < e; ++p)
+        {
+          const std::uint32_t i = list.first[p], j = list.second[p];
+          const double dx = discs.x[j] - discs.x[i], dy = discs.y[j] - discs.y[i];
+          const double r_sum = discs.radius[i] + discs.radius[j];
+          const double d2    = dx * dx + dy * dy;
+          if (d2 >= r_sum * r_sum)
+            {
+              list.history[p] = 0;
+              pair_fx[p] = pair_fy[p] = pair_tq_first[p] = pair_tq_second[p] = 0;
+              continue;
+            }
+          const double d = std::sqrt(d2), nx = dx / d, ny = dy / d;
+          const double tx = -ny, ty = nx;
+          const double overlap = r_sum - d;
+          const double a_i = discs.radius[i] - 0.5 * overlap, a_j = discs.radius[j] - 0.5 * overlap;
+          // Velocity of j's contact point relative to i's.
+          const double spin = discs.omega[i] * a_i + discs.omega[j] * a_j;
+          const double rvx = discs.vx[j] - discs.vx[i] - spin * tx;
+          const double rvy = discs.vy[j] - discs.vy[i] - spin * ty;
+          const double m_eff = discs.mass[i] * discs.mass[j] / (discs.mass[i] + discs.mass[j]);
+          const auto f = law.force(overlap, rvx * nx + rvy * ny, rvx * tx + rvy * ty, m_eff, dt,
+                                   list.history[p]);
+          pair_fx[p]        = f.normal * nx + f.tangential * tx;
+          pair_fy[p]        = f.normal * ny + f.tangential * ty;
+          pair_tq_first[p]  = -a_i * f.tangential;
+          pair_tq_second[p] = -a_j * f.tangential;
+          kxx += d2 * nx * nx * nx * nx;
+          kyy += d2 * ny * ny * ny * ny;
+        }
+      chunk_stiffness[c] = {{kxx, kyy}};
+    });
+
+    // Gather per disc in a fixed order; walls; mass-proportional damping.
+    const std::size_t n = discs.size();
+    std::vector<std::array<double, 6>> chunk_walls(parallel::n_chunks(n, chunk_size));
+    const double k_n = law.normal_stiffness;
+    const double c_wall = 2 * law.damping_ratio * std::sqrt(k_n);
+    parallel::for_each_chunk(n, chunk_size, [&](std::size_t c, std::size_t b, std::size_t e) {
+      std::array<double, 6> w{}; // four wall forces, two wall stiffness sums
+      for (std::size_t i = b; i < e; ++i)
+        {
+          double fx = 0, fy = 0, tq = 0;
+          for (std::uint32_t k = list.incidence_offset[i]; k < list.incidence_offset[i + 1]; ++k)
+            {
+              const std::uint32_t entry = list.incidence[k], p = entry >> 1;
+              if (entry & 1)
+                {
+                  fx += pair_fx[p];
+                  fy += pair_fy[p];
+                  tq += pair_tq_second[p];
+                }
+              else
+                {
+                  fx -= pair_fx[p];
+                  fy -= pair_fy[p];
+                  tq += pair_tq_first[p];
+                }
+            }
+          const double r = discs.radius[i], c_i = c_wall * std::sqrt(discs.mass[i]);
+          // Wall normal n_w points into the domain; f = k_n δ - c v·n_w, no adhesion.
+          auto wall = [&](double overlap, double v_normal, double &f_out, double &k_out, double l) {
+            if (overlap <= 0)
+              return 0.0;
+            const double f = std::max(0.0, k_n * overlap - c_i * v_normal);
+            f_out += f;
+            k_out += l * l;
+            return f;
+          };
+          fx += wall(r - (discs.x[i] - domain.x_min), discs.vx[i], w[0], w[4], discs.x[i] - domain.x_min);
+          fx -= wall(r - (domain.x_max - discs.x[i]), -discs.vx[i], w[1], w[4], domain.x_max - discs.x[i]);
+          fy += wall(r - (discs.y[i] - domain.y_min), discs.vy[i], w[2], w[5], discs.y[i] - domain.y_min);
+          fy -= wall(r - (domain.y_max - discs.y[i]), -discs.vy[i], w[3], w[5], domain.y_max - discs.y[i]);
+          discs.fx[i]     = fx - alpha * discs.mass[i] * discs.vx[i];
+          discs.fy[i]     = fy - alpha * discs.mass[i] * discs.vy[i];
+          discs.torque[i] = tq;
+        }
+      chunk_walls[c] = w;
+    });
+
+    std::array<double, 6> walls{};
+    for (const auto &w : chunk_walls)
+      for (unsigned int k = 0; k < 6; ++k)
+        walls[k] += w[k];
+    for (unsigned int k = 0; k < 4; ++k)
+      wall_force[k] = walls[k];
+    std::array<double, 2> ks{{walls[4], walls[5]}};
+    for (const auto &s : chunk_stiffness)
+      {
+        ks[0] += s[0];
+        ks[1] += s[1];
+      }
+    const double a = domain.area();
+    stiffness  = {{k_n * ks[0] / a, k_n * ks[1] / a}};
+  }
+
+  double DemSolver::wall_stress_xx() const
+  {
+    return 0.5 * (wall_force[0] + wall_force[1]) / domain.height();
+  }
+
+  double DemSolver::wall_stress_yy() const
+  {
+    return 0.5 * (wall_force[2] + wall_force[3]) / domain.width();
+  }
+
+  std::vector<double> DemSolver::kinetic_energies() const
+  {
+    std::vector<double> ke(discs.size());
+    for (std::size_t i = 0; i < discs.size(); ++i)
+      ke[i] = 0.5 * discs.mass[i] * (discs.vx[i] * discs.vx[i] + discs.vy[i] * discs.vy[i]) +
+              0.5 * discs.omega[i] * discs.omega[i] / discs.inv_inertia[i];
+    return ke;
+  }
+
+  ContactNetwork DemSolver::network() const
+  {
+    ContactNetwork net;
+    net.domain = domain;
+    net.bodies.reserve(discs.size());
+    for (std::size_t i = 0; i < discs.size(); ++i)
+      net.bodies.push_back({discs.x[i], discs.y[i], M_PI * discs.radius[i] * discs.radius[i],
+                            discs.radius[i], discs.soft[i] != 0});
+
+    for (std::size_t p = 0; p < list.n_pairs(); ++p)
+      {
+        if (pair_fx[p] == 0 && pair_fy[p] == 0)
+          continue;
+        const std::uint32_t i = list.first[p], j = list.second[p];
+        const double dx = discs.x[j] - discs.x[i], dy = discs.y[j] - discs.y[i];
+        const double d = std::sqrt(dx * dx + dy * dy), nx = dx / d, ny = dy / d;
+        const double overlap = discs.radius[i] + discs.radius[j] - d;
+        const double f_n     = pair_fx[p] * nx + pair_fy[p] * ny;
+        if (overlap <= 0 || f_n <= 0)
+          continue;
+        const double a_i = discs.radius[i] - 0.5 * overlap;
+        net.contacts.push_back({int(i), int(j), discs.x[i] + a_i * nx, discs.y[i] + a_i * ny,
+                                pair_fx[p], pair_fy[p], f_n, overlap});
+      }
+
+    // Wall contacts: i the disc, j the wall, force by the disc on the wall.
+    const double k_n = law.normal_stiffness;
+    for (std::size_t i = 0; i < discs.size(); ++i)
+      {
+        const double r = discs.radius[i];
+        const double c_i = 2 * law.damping_ratio * std::sqrt(k_n * discs.mass[i]);
+        auto add = [&](int wall, double overlap, double v_normal, double nwx, double nwy) {
+          if (overlap <= 0)
+            return;
+          const double f = std::max(0.0, k_n * overlap - c_i * v_normal);
+          if (f <= 0)
+            return;
+          const double l = r - 0.5 * overlap; // centre to the middle of the overlap
+          net.contacts.push_back({int(i), wall, discs.x[i] - l * nwx, discs.y[i] - l * nwy,
+                                  -f * nwx, -f * nwy, f, overlap});
+        };
+        add(wall_left, r - (discs.x[i] - domain.x_min), discs.vx[i], 1, 0);
+        add(wall_right, r - (domain.x_max - discs.x[i]), -discs.vx[i], -1, 0);
+        add(wall_bottom, r - (discs.y[i] - domain.y_min), discs.vy[i], 0, 1);
+        add(wall_top, r - (domain.y_max - discs.y[i]), -discs.vy[i], 0, -1);
+      }
+    return net;
+  }
+} // namespace softpack

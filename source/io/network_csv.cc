@@ -1,0 +1,26 @@
+#include <softpack/base/input_error.h>
+#include <softpack/io/network_csv.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+
+namespace softpack
+{
+  void write_network_csv(const ContactNetwork &net, const std::string &dir)
+  {
+    std::filesystem::create_directories(dir);
+    std::ofstream p(dir + "/particles.csv"), c(dir + "/contacts.csv");
+    if (!p || !c)
+      throw InputError("cannot write into '" + dir + "'");
+    p << std::setprecision(17) << "id,x,y,area,soft\n";
+    for (std::size_t i = 0; i < net.bodies.size(); ++i)
+      {
+        const auto &b = net.bodies[i];
+        p << i << ',' << b.x << ',' << b.y << ',' << b.area << ',' << (b.soft ? 1 : 0) << '\n';
+      }
+    c << std::setprecision(17) << "i,j,x,y,fx,fy\n";
+    for (const auto &k : net.contacts)
+      c << k.i << ',' << k.j << ',' << k.x << ',' << k.y << ',' << k.fx << ',' << k.fy << '\n';
+  }
+} // namespace softpack
