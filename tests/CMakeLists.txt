@@ -1,1 +1,11 @@
-# Filled in below.
+# deal.II-style tests: tests/<area>/<name>.{cc,prm} beside <name>.output, compared by numdiff.
+add_subdirectory(dem)
+add_subdirectory(run)
+add_subdirectory(input)
+
+# Every parameter file a user is given must parse.
+file(GLOB _prm_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/prm/*.prm ${CMAKE_SOURCE_DIR}/tutorials/*/*.prm)
+foreach(_prm ${_prm_files})
+  file(RELATIVE_PATH _name ${CMAKE_SOURCE_DIR} ${_prm})
+  add_test(NAME validate/${_name} COMMAND softpack --validate ${_prm} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endforeach()

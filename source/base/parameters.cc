@@ -95,9 +95,10 @@ namespace softpack
                       "Penalty modulus k_n [Pa]: normal force per unit thickness per unit overlap (> 0).");
     prm.declare_entry("Stiffness ratio", "0.9", Double(0, 10),
                       "Tangential to normal stiffness ratio k_t/k_n, in [0, 10].");
-    prm.declare_entry("Restitution coefficient", "0.5", Double(0.01, 1),
-                      "Normal restitution coefficient e_n of a binary collision, in [0.01, 1]; sets the "
-                      "viscous normal contact damping (1 = none).");
+    prm.declare_entry("Restitution coefficient", "0.5", Double(0.14, 1),
+                      "Normal restitution coefficient e_n of a binary collision, in [0.14, 1]; sets the "
+                      "viscous normal contact damping (1 = none). The dashpot never pulls, which "
+                      "bounds e_n from below at about 0.135.");
     prm.leave_subsection();
   }
 

@@ -21,13 +21,34 @@ namespace softpack
     double friction             = 0.1;  // μ
     double damping_ratio        = 0.0;  // ζ of the normal dashpot, c = 2 ζ √(m_eff k_n)
 
-    /** ζ that gives a binary collision the restitution coefficient e (e = 1: ζ = 0). */
+    /**
+     * Restitution coefficient of a binary collision under this law, for damping ratio ζ < 1.
+     * The dashpot may not pull (f_n >= 0), so the bodies part when k_n δ = c v_n, before the
+     * spring is unloaded; the exact result is Schwager & Pöschel, Granular Matter 9 (2007) 465:
+     * e = exp(-ζ/√(1-ζ²) (π - atan(2ζ√(1-ζ²)/(1-2ζ²)))) for ζ < 1/√2, and
+     * e = exp(-ζ/√(1-ζ²) atan(2ζ√(1-ζ²)/(2ζ²-1))) above (e >= 0.135 as ζ -> 1).
+     */
+    static double restitution_from_damping_ratio(const double zeta)
+    {
+      if (zeta <= 0)
+        return 1.0;
+      const double w = std::sqrt(1 - zeta * zeta), a = 2 * zeta * w, b = 1 - 2 * zeta * zeta;
+      const double angle = b > 0 ? M_PI - std::atan(a / b) : (b < 0 ? std::atan(a / -b) : 0.5 * M_PI);
+      return std::exp(-zeta / w * angle);
+    }
+
+    /** ζ that gives a binary collision the restitution coefficient e (bisection; e = 1: ζ = 0). */
     static double damping_ratio_from_restitution(const double e)
     {
       if (e >= 1.0)
         return 0.0;
-      const double l = std::log(e);
-      return -l / std::sqrt(M_PI * M_PI + l * l);
+      double lo = 0, hi = 0.999;
+      for (int k = 0; k < 100; ++k)
+        {
+          const double mid = 0.5 * (lo + hi);
+          (restitution_from_damping_ratio(mid) > e ? lo : hi) = mid;
+        }
+      return 0.5 * (lo + hi);
     }
 
     struct Force
