@@ -32,14 +32,15 @@ namespace
     std::printf("%-26s %9.6f  in [%.2f, %.2f]  %s\n", what, v, lo, hi, ok ? "ok" : "FAILED");
   }
 
-  void run(const double mu, const std::string &dir)
+  void run(const double mu, const std::string &dir, const std::string &extra = "", const int n = 500)
   {
     const std::string prm = dir + ".prm";
     std::ofstream(prm) << "include " << SOURCE_DIR << "/../../prm/isotropic_compression.prm\n"
                        << "set Output directory = " << dir << "\n"
-                       << "subsection Particles\n set Number of particles = 500\nend\n"
+                       << "subsection Particles\n set Number of particles = " << n << "\nend\n"
                        << "subsection Contact\n set Friction coefficient = " << mu << "\nend\n"
-                       << "subsection Output\n set Testing = true\nend\n";
+                       << "subsection Output\n set Testing = true\nend\n"
+                       << extra;
     softpack::run_command(prm);
   }
 } // namespace
@@ -70,6 +71,27 @@ int main()
   const double wall = summary_value("frictional", "wall_stress_xx");
   const double love = summary_value("frictional", "stress_xx");
   in_range("|love/wall - 1| x 1e3", 1e3 * std::abs(love / wall - 1), 0, 1);
+
+  // A jammed state saved in final.h5 and restarted with the walls held stays where it was:
+  // positions, contact forces and tangential springs all come back from the snapshot. What
+  // may still move is what the criterion left: KE < 1e-6 k_n δ̄² lets a contact move by
+  // v/ω ≈ √(2e-6) δ̄ ≈ 1.4e-3 δ̄, so the stress may settle by that much.
+  run(10, "restarted",
+      "subsection Compression\n set Wall control = fixed\n set Initial state = frictional/final.h5\nend\n"
+      "subsection Time integration\n set Maximum number of steps = 2000\nend\n");
+  std::printf("# restart from frictional/final.h5, walls fixed, 2000 steps\n");
+  in_range("|phi change| x 1e6", 1e6 * std::abs(summary_value("restarted", "phi") - summary_value("frictional", "phi")), 0, 1);
+  in_range("z change", summary_value("restarted", "z") - summary_value("frictional", "z"), 0, 0);
+  in_range("|wall stress change| x 1e3",
+           1e3 * std::abs(summary_value("restarted", "wall_stress_xx") / wall - 1), 0, 1.4);
+
+  // 1 and 2 threads give the same bits (600 discs: several chunks of pairs and of discs).
+  run(0.5, "one_thread", "set Number of threads = 1\n", 600);
+  run(0.5, "two_threads", "set Number of threads = 2\n", 600);
+  std::printf("# 1 thread against 2 threads\n");
+  for (const char *key : {"steps", "phi", "z", "stress_xx", "stress_yy", "stress_xy"})
+    in_range(key, summary_value("two_threads", key) - summary_value("one_thread", key), 0, 0);
+
   std::printf("%s\n", n_failed ? "SOME CHECKS FAILED" : "all checks passed");
   return n_failed ? 1 : 0;
 }
