@@ -16,7 +16,8 @@ namespace softpack
     template <typename T>
     void write(dealii::HDF5::Group &g, const std::string &name, const std::vector<T> &v)
     {
-      // HDF5 refuses zero-size datasets through deal.II: store the length, and one padding value.
+      // Every dataset has at least one value (an empty list is one padding value) and its true
+      // length in an attribute: no zero-size dataspaces for readers to special-case.
       g.set_attribute<unsigned int>(name + "_size", v.size());
       if (v.empty())
         g.write_dataset(name, std::vector<T>(1, T()));
