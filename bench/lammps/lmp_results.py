@@ -2,9 +2,9 @@
 """Parse LAMMPS logs of throughput.in / compress.in and assemble
 bench/results/lammps_compare.json (used by bench/lammps_compare.sh).
 
-  lmp_results.py throughput LOG            -> JSON on stdout
-  lmp_results.py compress LOG [WALL_S]     -> JSON on stdout
-  lmp_results.py softpack SUMMARY.json N [STEPS] -> JSON on stdout (softpack side)
+  lmp_results.py throughput LOG [WALL_S|TIMING.json] -> JSON on stdout
+  lmp_results.py compress LOG [WALL_S|TIMING.json]   -> JSON on stdout
+  lmp_results.py softpack SUMMARY.json N [STEPS] [TIMING.timing] -> JSON (softpack side)
   lmp_results.py assemble WORKDIR OUT.json -> merges WORKDIR/*.json
 """
 import glob
@@ -49,7 +49,25 @@ def model(path):
     return {k: num(v) for k, v in d.items()}
 
 
-def throughput(log):
+def timing(arg):
+    """WALL_S number, or the .timing JSON written by lammps_compare.sh's timed()."""
+    if arg is None:
+        return {}
+    try:
+        return {"process_wall_seconds": float(arg)}
+    except ValueError:
+        pass
+    try:
+        with open(arg) as f:
+            t = json.load(f)
+    except (OSError, ValueError):
+        return {}
+    out = {"process_wall_seconds": t.get("wall_seconds")}
+    out.update({k: t[k] for k in ("busy_cpus_before", "loadavg_before", "loadavg_after", "rc") if k in t})
+    return out
+
+
+def throughput(log, tim=None):
     lp = loops(log)
     if not lp:
         sys.exit("no 'Loop time' in %s" % log)
@@ -60,9 +78,12 @@ def throughput(log):
             m = OMP.search(line)
             if m:
                 threads = int(m.group(2))
-    return {"N": n, "steps": steps, "mpi_ranks": np_, "omp_threads": threads,
-            "loop_seconds": t, "particle_steps_per_s": n * steps / t, "model": model(log),
-            "log": log}
+    walls = (kv_line(log, "THROUGHPUT-RESULT") or {}).get("walls")
+    d = {"N": n, "steps": steps, "mpi_ranks": np_, "omp_threads": threads, "walls": walls,
+         "loop_seconds": t, "particle_steps_per_s": n * steps / t, "model": model(log),
+         "log": log}
+    d.update(timing(tim))
+    return d
 
 
 def compress(log, wall=None):
@@ -75,19 +96,20 @@ def compress(log, wall=None):
     d["loop_seconds"] = sum(x[0] for x in lp)
     d["mpi_ranks"] = lp[-1][1] if lp else None
     d["chunks"] = len(lp)
-    if wall is not None:
-        d["process_wall_seconds"] = float(wall)
+    d.update(timing(wall))
     d["particle_steps_per_s"] = d["N"] * d["steps"] / d["loop_seconds"] if d["loop_seconds"] else None
     d["model"] = model(log)
     d["log"] = log
     return d
 
 
-def softpack(summary, n, steps=None):
+def softpack(summary, n, steps=None, tim=None):
     """softpack side: keys of its summary.json (names as announced; fix here if they differ)."""
     with open(summary) as f:
         s = json.load(f)
-    keep = {k: s.get(k) for k in ("phi", "z", "steps", "wall_seconds", "simulated_time", "jammed", "domain")}
+    keep = {k: s.get(k) for k in ("phi", "z", "steps", "wall_seconds", "simulated_time", "jammed",
+                                  "time_step", "n_threads", "n_rattlers", "wall_stress_xx",
+                                  "wall_stress_yy", "stress_xx", "stress_yy", "stress_xy", "domain")}
     keep["summary"] = summary
     keep["N"] = int(n)
     if steps is not None and s.get("wall_seconds"):
@@ -95,6 +117,9 @@ def softpack(summary, n, steps=None):
         # softpack's own "steps" is reported alongside to check they agree)
         keep["steps_requested"] = int(steps)
         keep["particle_steps_per_s"] = int(n) * int(steps) / float(s["wall_seconds"])
+    t = timing(tim)
+    if t:
+        keep["process"] = t
     return keep
 
 
@@ -131,18 +156,21 @@ def assemble(work, out):
     L = tp.get("lammps", {})
     S = tp.get("softpack", {})
     rat = {}
-    for cores in (1, 2):
-        lmp = L.get("np%d" % cores, {}).get("particle_steps_per_s")
-        sp = S.get("t%d" % cores, {}).get("particle_steps_per_s")
-        rat["%dcore_softpack_over_lammps" % cores] = ratio(sp, lmp)
+    for key, lm in sorted(L.items()):
+        cores = (lm.get("mpi_ranks") or 1) * (lm.get("omp_threads") or 1)
+        sp = S.get("t%d" % cores, {})
+        rat["softpack_t%d_over_lammps_%s" % (cores, key)] = ratio(sp.get("particle_steps_per_s"),
+                                                               lm.get("particle_steps_per_s"))
     tp["ratios"] = rat
     for n, d in doc["compress"].items():
         sp = d.get("softpack") or {}
         for key, lm in (d.get("lammps") or {}).items():
             d.setdefault("ratios", {})[key] = {
-                "lammps_wall_over_softpack_wall": ratio(lm.get("process_wall_seconds", lm.get("loop_seconds")), sp.get("wall_seconds")),
+                "lammps_wall_over_softpack_wall": ratio(lm.get("process_wall_seconds", lm.get("loop_seconds")),
+                                                        sp.get("wall_seconds")),
                 "lammps_steps_over_softpack_steps": ratio(lm.get("steps"), sp.get("steps")),
-                "phi_lammps_minus_softpack": (lm.get("phi") - sp["phi"]) if sp.get("phi") is not None and lm.get("phi") is not None else None,
+                "phi_lammps_minus_softpack": (lm["phi"] - sp["phi"]) if sp.get("phi") is not None and lm.get("phi") is not None else None,
+                "dt_lammps_over_softpack": ratio(lm.get("dt"), sp.get("time_step")),
             }
     os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
     with open(out, "w") as f:
@@ -156,11 +184,13 @@ def main():
         sys.exit(__doc__)
     cmd = sys.argv[1]
     if cmd == "throughput":
-        print(json.dumps(throughput(sys.argv[2]), indent=1))
+        print(json.dumps(throughput(sys.argv[2], sys.argv[3] if len(sys.argv) > 3 else None), indent=1))
     elif cmd == "compress":
         print(json.dumps(compress(sys.argv[2], sys.argv[3] if len(sys.argv) > 3 else None), indent=1))
     elif cmd == "softpack":
-        print(json.dumps(softpack(sys.argv[2], sys.argv[3], sys.argv[4] if len(sys.argv) > 4 else None), indent=1))
+        a = sys.argv[2:]
+        tim = a.pop() if len(a) > 2 and a[-1].endswith(".timing") else None
+        print(json.dumps(softpack(a[0], a[1], a[2] if len(a) > 2 else None, tim), indent=1))
     elif cmd == "assemble":
         assemble(sys.argv[2], sys.argv[3])
     else:

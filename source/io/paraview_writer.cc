@@ -2,6 +2,8 @@
 
 #include <deal.II/base/data_out_base.h>
 
+#include <deal.II/grid/reference_cell.h>
+
 #include <cstdio>
 #include <fstream>
 #include <tuple>
@@ -53,6 +55,7 @@ namespace softpack
           p.vertices[1]   = c.j >= 0 ? Point<2>(network.bodies[c.j].x, network.bodies[c.j].y) :
                                        Point<2>(c.x, c.y);
           p.patch_index   = patches.size();
+          p.reference_cell = ReferenceCells::Line;
           p.data.reinit(2, 2);
           for (unsigned int v = 0; v < 2; ++v)
             {
