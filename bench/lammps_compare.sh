@@ -19,6 +19,7 @@
 #   SP_THREADS="1 2"  MU=0.1  SEED=1  MAXSTEPS=2000000  DTFAC=0.2 (both codes)
 #   STRESSTEST=wall   LAMMPS jamming stress test: wall | principal (see README)
 #   LMP_WALLS="softpack wallgran"   wall implementations timed in (a)
+#   REPEAT=3          throughput runs per configuration (the fastest counts; all are listed)
 #   IDLE_WAIT=0       seconds to wait for an idle machine before each timing
 #   RESULTS=bench/results  WORK=$RESULTS/tmp/lammps_compare
 #   SKIP_SOFTPACK=0  SKIP_LAMMPS=0   (1 = skip that side; the JSON keeps what ran)
@@ -44,6 +45,7 @@ MAXSTEPS=${MAXSTEPS:-2000000}
 DTFAC=${DTFAC:-0.2}
 STRESSTEST=${STRESSTEST:-wall}
 IDLE_WAIT=${IDLE_WAIT:-0}
+REPEAT=${REPEAT:-3}
 RESULTS=${RESULTS:-bench/results}
 WORK=${WORK:-$RESULTS/tmp/lammps_compare}
 SKIP_SOFTPACK=${SKIP_SOFTPACK:-0}
@@ -132,7 +134,9 @@ if [ "$SKIP_SOFTPACK" != 1 ]; then
       sp_prm "$WORK/sp_jam_$n.prm" "$d" "$n" stress "" "$MAXSTEPS" 1
       log "softpack: jam N=$n"
       timed "sp_jam_$n" sp_run "$WORK/sp_jam_$n.prm" > "$d/stdout.txt" 2>&1 || log "softpack jam N=$n failed (see $d/stdout.txt)"
-      [ -f "$d/summary.json" ] && $PY $LDIR/lmp_results.py softpack "$d/summary.json" "$n" "$J/sp_jam_$n.timing" > "$J/sp_jam_$n.json"
+      if [ -f "$d/summary.json" ]; then
+        $PY $LDIR/lmp_results.py softpack "$d/summary.json" --n "$n" --timing "$J/sp_jam_$n.timing" > "$J/sp_jam_$n.json"
+      fi
     done
     dj="$WORK/sp_jam_$NTP"
     if [ -f "$dj/final.h5" ]; then
@@ -141,11 +145,17 @@ if [ "$SKIP_SOFTPACK" != 1 ]; then
       cp "$dj/summary.json" "$SP_PACK/summary.json"      # its domain = the final wall positions
       [ -f "$SP_PACK/particles.csv" ] || SP_PACK=""
       for t in $SP_THREADS; do
-        d="$WORK/sp_tp_t$t"; rm -rf "$d"; mkdir -p "$d"
-        sp_prm "$WORK/sp_tp_t$t.prm" "$d" "$NTP" fixed "$(cd "$dj" && pwd)/final.h5" "$STEPS" "$t"
-        log "softpack: throughput N=$NTP steps=$STEPS threads=$t"
-        timed "sp_tp_t$t" sp_run "$WORK/sp_tp_t$t.prm" > "$d/stdout.txt" 2>&1 || log "softpack throughput t=$t failed"
-        [ -f "$d/summary.json" ] && $PY $LDIR/lmp_results.py softpack "$d/summary.json" "$NTP" "$STEPS" "$J/sp_tp_t$t.timing" > "$J/sp_tp_t$t.json"
+        sums=()
+        for r in $(seq 1 "$REPEAT"); do
+          d="$WORK/sp_tp_t$t/r$r"; rm -rf "$d"; mkdir -p "$d"
+          sp_prm "$WORK/sp_tp_t$t.r$r.prm" "$d" "$NTP" fixed "$(cd "$dj" && pwd)/final.h5" "$STEPS" "$t"
+          log "softpack: throughput N=$NTP steps=$STEPS threads=$t (run $r/$REPEAT)"
+          timed "sp_tp_t$t.r$r" sp_run "$WORK/sp_tp_t$t.r$r.prm" > "$d/stdout.txt" 2>&1 || log "softpack throughput t=$t failed"
+          [ -f "$d/summary.json" ] && sums+=("$d/summary.json")
+        done
+        if [ ${#sums[@]} -gt 0 ]; then
+          $PY $LDIR/lmp_results.py softpack "${sums[@]}" --n "$NTP" --steps "$STEPS" --timing "$J/sp_tp_t$t.r1.timing" > "$J/sp_tp_t$t.json"
+        fi
       done
     fi
   fi
@@ -172,7 +182,7 @@ if [ "$SKIP_LAMMPS" != 1 ]; then
          -var out "$d" -var mu "$MU" -var maxsteps "$MAXSTEPS" -var dtfac "$DTFAC" -var stresstest "$STRESSTEST" \
          -log "$d/log.lammps" -screen none \
          || log "LAMMPS jam N=$n np=$np failed (see $d/log.lammps)"
-      $PY $LDIR/lmp_results.py compress "$d/log.lammps" "$J/lmp_jam_${n}_np$np.timing" > "$J/lmp_jam_${n}_np$np.json" \
+      $PY $LDIR/lmp_results.py compress "$d/log.lammps" --timing "$J/lmp_jam_${n}_np$np.timing" > "$J/lmp_jam_${n}_np$np.json" \
          || rm -f "$J/lmp_jam_${n}_np$np.json"
     done
   done
@@ -195,18 +205,24 @@ if [ "$SKIP_LAMMPS" != 1 ]; then
       sfx=""; [ "$w" = softpack ] || sfx="_$w"
       for np in $LMP_NPS; do
         d="$WORK/lmp_tp_np$np$sfx"; rm -rf "$d"; mkdir -p "$d"
-        log "LAMMPS: throughput N=$NTP steps=$STEPS ranks=$np walls=$w"
-        timed "lmp_tp_np$np$sfx" lmp_np "$np" -in $LDIR/throughput.in -var lmpdir $LDIR -var data "$WORK/jammed_$NTP.data" \
-           -var steps "$STEPS" -var mu "$MU" -var dtfac "$DTFAC" -var walls "$w" -log "$d/log.lammps" -screen none \
-           && $PY $LDIR/lmp_results.py throughput "$d/log.lammps" "$J/lmp_tp_np$np$sfx.timing" > "$J/lmp_tp_np$np$sfx.json" \
-           || log "LAMMPS throughput np=$np walls=$w failed"
+        logs=()
+        for r in $(seq 1 "$REPEAT"); do
+          log "LAMMPS: throughput N=$NTP steps=$STEPS ranks=$np walls=$w (run $r/$REPEAT)"
+          timed "lmp_tp_np$np$sfx.r$r" lmp_np "$np" -in $LDIR/throughput.in -var lmpdir $LDIR \
+             -var data "$WORK/jammed_$NTP.data" -var steps "$STEPS" -var mu "$MU" -var dtfac "$DTFAC" \
+             -var walls "$w" -log "$d/log.r$r.lammps" -screen none \
+             && logs+=("$d/log.r$r.lammps") || log "LAMMPS throughput np=$np walls=$w failed"
+        done
+        if [ ${#logs[@]} -gt 0 ]; then
+          $PY $LDIR/lmp_results.py throughput "${logs[@]}" --timing "$J/lmp_tp_np$np$sfx.r1.timing" > "$J/lmp_tp_np$np$sfx.json"
+        fi
       done
       if [ -n "$OMPV" ]; then   # not in Debian's 20220106 build (no OPENMP package)
         d="$WORK/lmp_tp_np1_omp2$sfx"; rm -rf "$d"; mkdir -p "$d"
         OMP_NUM_THREADS=2 timed "lmp_tp_np1_omp2$sfx" "$LMP" -sf omp -pk omp 2 -in $LDIR/throughput.in -var lmpdir $LDIR \
            -var data "$WORK/jammed_$NTP.data" -var steps "$STEPS" -var mu "$MU" -var dtfac "$DTFAC" -var walls "$w" \
            -log "$d/log.lammps" -screen none \
-           && $PY $LDIR/lmp_results.py throughput "$d/log.lammps" "$J/lmp_tp_np1_omp2$sfx.timing" > "$J/lmp_tp_np1_omp2$sfx.json" || true
+           && $PY $LDIR/lmp_results.py throughput "$d/log.lammps" --timing "$J/lmp_tp_np1_omp2$sfx.timing" > "$J/lmp_tp_np1_omp2$sfx.json" || true
       fi
     done
   fi

@@ -3,6 +3,7 @@ add_subdirectory(dem)
 add_subdirectory(run)
 add_subdirectory(input)
 add_subdirectory(material)
+add_subdirectory(soft)
 
 # Every parameter file a user is given must parse.
 file(GLOB _prm_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/prm/*.prm ${CMAKE_SOURCE_DIR}/tutorials/*/*.prm)

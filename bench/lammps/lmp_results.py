@@ -2,10 +2,11 @@
 """Parse LAMMPS logs of throughput.in / compress.in and assemble
 bench/results/lammps_compare.json (used by bench/lammps_compare.sh).
 
-  lmp_results.py throughput LOG [WALL_S|TIMING.json] -> JSON on stdout
-  lmp_results.py compress LOG [WALL_S|TIMING.json]   -> JSON on stdout
-  lmp_results.py softpack SUMMARY.json N [STEPS] [TIMING.timing] -> JSON (softpack side)
-  lmp_results.py assemble WORKDIR OUT.json -> merges WORKDIR/*.json
+  lmp_results.py throughput LOG [LOG...] [--timing WALL_S|TIMING]  -> JSON on stdout
+  lmp_results.py compress LOG [--timing WALL_S|TIMING]             -> JSON on stdout
+  lmp_results.py softpack SUMMARY.json [...] --n N [--steps STEPS] [--timing T]
+  lmp_results.py assemble WORKDIR OUT.json     -> merges WORKDIR/*.json
+Repeated logs/summaries of one measurement: the fastest is reported, all are listed.
 """
 import glob
 import json
@@ -67,11 +68,18 @@ def timing(arg):
     return out
 
 
-def throughput(log, tim=None):
-    lp = loops(log)
-    if not lp:
-        sys.exit("no 'Loop time' in %s" % log)
-    t, np_, steps, n = lp[-1]
+def throughput(logs, tim=None):
+    """One or more logs of the same run repeated: the fastest counts, all are listed."""
+    runs = []
+    for log in logs:
+        lp = loops(log)
+        if not lp:
+            print("lmp_results: no 'Loop time' in %s" % log, file=sys.stderr)
+            continue
+        runs.append((lp[-1], log))
+    if not runs:
+        sys.exit("lmp_results: no usable throughput log in %s" % logs)
+    (t, np_, steps, n), log = min(runs, key=lambda r: r[0][0])
     threads = 1
     with open(log) as f:
         for line in f:
@@ -80,8 +88,10 @@ def throughput(log, tim=None):
                 threads = int(m.group(2))
     walls = (kv_line(log, "THROUGHPUT-RESULT") or {}).get("walls")
     d = {"N": n, "steps": steps, "mpi_ranks": np_, "omp_threads": threads, "walls": walls,
-         "loop_seconds": t, "particle_steps_per_s": n * steps / t, "model": model(log),
-         "log": log}
+         "loop_seconds": t, "particle_steps_per_s": n * steps / t,
+         "repeats_loop_seconds": [r[0][0] for r in runs],
+         "repeats_particle_steps_per_s": [r[0][3] * r[0][2] / r[0][0] for r in runs],
+         "model": model(log), "log": log}
     d.update(timing(tim))
     return d
 
@@ -103,20 +113,32 @@ def compress(log, wall=None):
     return d
 
 
-def softpack(summary, n, steps=None, tim=None):
-    """softpack side: keys of its summary.json (names as announced; fix here if they differ)."""
-    with open(summary) as f:
-        s = json.load(f)
+def softpack(summaries, n, steps=None, tim=None):
+    """softpack side: keys of its summary.json (names as announced; fix here if they
+    differ).  Several summaries = the same run repeated: the fastest counts."""
+    runs = []
+    for p in summaries:
+        try:
+            with open(p) as f:
+                runs.append((json.load(f), p))
+        except (OSError, ValueError):
+            print("lmp_results: unreadable %s" % p, file=sys.stderr)
+    if not runs:
+        sys.exit("lmp_results: no softpack summary in %s" % summaries)
+    s, path = min(runs, key=lambda r: float(r[0].get("wall_seconds") or 1e300))
     keep = {k: s.get(k) for k in ("phi", "z", "steps", "wall_seconds", "simulated_time", "jammed",
                                   "time_step", "n_threads", "n_rattlers", "wall_stress_xx",
                                   "wall_stress_yy", "stress_xx", "stress_yy", "stress_xy", "domain")}
-    keep["summary"] = summary
+    keep["summary"] = path
     keep["N"] = int(n)
+    keep["repeats_wall_seconds"] = [r[0].get("wall_seconds") for r in runs]
     if steps is not None and s.get("wall_seconds"):
         # fixed-wall run: throughput = N*STEPS/wall_seconds (STEPS as asked in the prm;
         # softpack's own "steps" is reported alongside to check they agree)
         keep["steps_requested"] = int(steps)
         keep["particle_steps_per_s"] = int(n) * int(steps) / float(s["wall_seconds"])
+        keep["repeats_particle_steps_per_s"] = [int(n) * int(steps) / float(r[0]["wall_seconds"])
+                                                for r in runs if r[0].get("wall_seconds")]
     t = timing(tim)
     if t:
         keep["process"] = t
@@ -180,21 +202,32 @@ def assemble(work, out):
 
 
 def main():
-    if len(sys.argv) < 3:
-        sys.exit(__doc__)
-    cmd = sys.argv[1]
-    if cmd == "throughput":
-        print(json.dumps(throughput(sys.argv[2], sys.argv[3] if len(sys.argv) > 3 else None), indent=1))
-    elif cmd == "compress":
-        print(json.dumps(compress(sys.argv[2], sys.argv[3] if len(sys.argv) > 3 else None), indent=1))
-    elif cmd == "softpack":
-        a = sys.argv[2:]
-        tim = a.pop() if len(a) > 2 and a[-1].endswith(".timing") else None
-        print(json.dumps(softpack(a[0], a[1], a[2] if len(a) > 2 else None, tim), indent=1))
-    elif cmd == "assemble":
-        assemble(sys.argv[2], sys.argv[3])
+    import argparse
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    t = sub.add_parser("throughput")
+    t.add_argument("logs", nargs="+")
+    t.add_argument("--timing")
+    c = sub.add_parser("compress")
+    c.add_argument("log")
+    c.add_argument("--timing")
+    s = sub.add_parser("softpack")
+    s.add_argument("summaries", nargs="+")
+    s.add_argument("--n", required=True)
+    s.add_argument("--steps")
+    s.add_argument("--timing")
+    a = sub.add_parser("assemble")
+    a.add_argument("workdir")
+    a.add_argument("out")
+    o = ap.parse_args()
+    if o.cmd == "throughput":
+        print(json.dumps(throughput(o.logs, o.timing), indent=1))
+    elif o.cmd == "compress":
+        print(json.dumps(compress(o.log, o.timing), indent=1))
+    elif o.cmd == "softpack":
+        print(json.dumps(softpack(o.summaries, o.n, o.steps, o.timing), indent=1))
     else:
-        sys.exit(__doc__)
+        assemble(o.workdir, o.out)
 
 
 if __name__ == "__main__":
