@@ -2,6 +2,7 @@
 // jammed state at σ₀ (SPEC §2), with its outputs (SPEC §8).
 #include <softpack/analysis/packing_metrics.h>
 #include <softpack/app/commands.h>
+#include <softpack/app/scenes.h>
 #include <softpack/base/input_error.h>
 #include <softpack/base/parallel.h>
 #include <softpack/base/parameters.h>
@@ -71,6 +72,13 @@ namespace softpack
     std::string      prm_text;
     const Parameters p = Parameters::read(prm_file, &prm_text);
     parallel::set_thread_limit(p.n_threads);
+    if (p.scene == "single grain")
+      return run_single_grain(p);
+    return run_isotropic_compression(p, prm_text, prm_file);
+  }
+
+  int run_isotropic_compression(const Parameters &p, const std::string &prm_text, const std::string &prm_file)
+  {
     const bool testing = p.output.testing;
 
     // The scene: a random gas, or a saved state.

@@ -130,6 +130,59 @@ namespace softpack
     prm.leave_subsection();
   }
 
+  void SoftBodyParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Soft bodies");
+    prm.declare_entry("Refinements", "2", Integer(0, 5),
+                      "Global refinements of deal.II's 5-cell disc mesh (0: 5 cells, 1: 20, 2: 80, ...).");
+    prm.declare_entry("Element degree", "2", Integer(1, 4),
+                      "Degree of the FE_Q elements and of the mapping of the curved boundary "
+                      "(2: 89 nodes at 1 refinement, 337 at 2).");
+    prm.declare_entry("Safety factor", "0.5", Double(0, 1),
+                      "Soft-body time step over 2/ω_max (ω_max by power iteration on the template, "
+                      "wall penalty included), in (0, 1].");
+    prm.declare_entry("Integration", "selective reduced", Selection("selective reduced|full"),
+                      "selective reduced: the volumetric energy λ/2 (ln J)² with the reduced Gauss rule "
+                      "(no locking at ν → 0.5); full: everything with the full rule (locks, kept to show it).");
+    prm.leave_subsection();
+  }
+
+  void SoftBodyParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Soft bodies");
+    refinements   = prm.get_integer("Refinements");
+    degree        = prm.get_integer("Element degree");
+    safety_factor = prm.get_double("Safety factor");
+    selective_integration = prm.get("Integration") == "selective reduced";
+    prm.leave_subsection();
+  }
+
+  void SingleGrainParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Single grain");
+    prm.declare_entry("Final pressure over E", "1.0", Double(0, 10),
+                      "The wall pressure P/E the compression ends at, in (0, 10].");
+    prm.declare_entry("Number of load steps", "40", Integer(1, 100000),
+                      "Equilibrium states between first contact and the final pressure.");
+    prm.declare_entry("Relaxation damping", "0.5", Double(0, 10),
+                      "Damping ratio of the lowest shear mode of the grain, given to the "
+                      "mass-proportional damping that brings each load step to rest.");
+    prm.declare_entry("Equilibrium tolerance", "1e-3", Double(0, 0.1),
+                      "A load step is in equilibrium when |P/P_target - 1| and the kinetic energy over "
+                      "P·A are below this.");
+    prm.leave_subsection();
+  }
+
+  void SingleGrainParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Single grain");
+    final_pressure_over_e = prm.get_double("Final pressure over E");
+    n_load_steps          = prm.get_integer("Number of load steps");
+    relaxation_damping    = prm.get_double("Relaxation damping");
+    equilibrium_tolerance = prm.get_double("Equilibrium tolerance");
+    prm.leave_subsection();
+  }
+
   void DampingParameters::declare_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Damping");
@@ -240,11 +293,16 @@ namespace softpack
   {
     prm.declare_entry("Output directory", "output", dealii::Patterns::Anything(),
                       "Directory the run writes into (created if missing).");
+    prm.declare_entry("Scene", "isotropic compression", Selection("isotropic compression|single grain"),
+                      "isotropic compression: a packing from a gas to jammed (SPEC §2); single grain: "
+                      "one soft disc compressed by four walls (SPEC §7), writes single_grain.csv.");
     prm.declare_entry("Number of threads", "0", Integer(0, 1024),
                       "Threads of the step loop (0: all cores). Results do not depend on it.");
     ParticleParameters::declare_parameters(prm);
     ContactParameters::declare_parameters(prm);
     SoftMaterialParameters::declare_parameters(prm);
+    SoftBodyParameters::declare_parameters(prm);
+    SingleGrainParameters::declare_parameters(prm);
     DampingParameters::declare_parameters(prm);
     CompressionParameters::declare_parameters(prm);
     TimeIntegrationParameters::declare_parameters(prm);
@@ -254,10 +312,13 @@ namespace softpack
   void Parameters::parse_parameters(ParameterHandler &prm)
   {
     output_directory = prm.get("Output directory");
+    scene            = prm.get("Scene");
     n_threads        = prm.get_integer("Number of threads");
     particles.parse_parameters(prm);
     contact.parse_parameters(prm);
     soft_material.parse_parameters(prm);
+    soft_bodies.parse_parameters(prm);
+    single_grain.parse_parameters(prm);
     damping.parse_parameters(prm);
     compression.parse_parameters(prm);
     time_integration.parse_parameters(prm);
@@ -277,12 +338,15 @@ namespace softpack
     require_positive(time_integration.neighbour_skin, "Time integration/Neighbour skin", file);
     if (output_directory.empty())
       throw InputError(file + ": the entry 'Output directory' is empty: name a directory");
-    if (particles.soft_fraction > 0.)
+    require_positive(soft_bodies.safety_factor, "Soft bodies/Safety factor", file);
+    require_positive(single_grain.final_pressure_over_e, "Single grain/Final pressure over E", file);
+    require_positive(single_grain.equilibrium_tolerance, "Single grain/Equilibrium tolerance", file);
+    if (particles.soft_fraction > 0. && scene == "isotropic compression")
       {
         std::ostringstream s;
         s << file << ": the entry 'Particles/Soft fraction' = " << particles.soft_fraction
-          << " asks for soft particles, which this version cannot simulate yet "
-             "(soft bodies are being built); allowed here: 0";
+          << " asks for soft particles in a packing, which this version cannot simulate yet "
+             "(mixtures are being built; Scene = single grain runs one soft disc); allowed here: 0";
         throw InputError(s.str());
       }
     if (!compression.initial_state.empty() && !std::filesystem::exists(compression.initial_state))

@@ -5,6 +5,7 @@
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
+#include <deal.II/base/tensor.h>
 #include <deal.II/fe/mapping_q.h>
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/tria.h>
@@ -79,6 +80,41 @@ namespace softpack
     };
     fill_rule(full, degree + 1, true);
     fill_rule(reduced, degree, false);
+
+    // Boundary faces with their quadrature data.
+    {
+      const QGauss<1>   q_face(degree + 2);
+      FEFaceValues<2>   face_values(mapping, fe, q_face,
+                                    update_values | update_gradients | update_JxW_values | update_normal_vectors);
+      auto &bf          = boundary_faces;
+      bf.n_points       = q_face.size();
+      bf.nodes_per_face = fe.n_dofs_per_face();
+      boundary_node_length.assign(n_nodes(), 0.0);
+      std::vector<types::global_dof_index> local(n_shape);
+      for (const auto &cell : dofs.active_cell_iterators())
+        for (const unsigned int face : cell->face_indices())
+          if (cell->face(face)->at_boundary())
+            {
+              face_values.reinit(cell, face);
+              cell->get_dof_indices(local);
+              for (unsigned int a = 0; a < bf.nodes_per_face; ++a)
+                bf.nodes.push_back(local[fe.face_to_cell_index(a, face)]);
+              for (unsigned int q = 0; q < bf.n_points; ++q)
+                {
+                  const Tensor<1, 2> n = face_values.normal_vector(q);
+                  const Tensor<1, 2> t({-n[1], n[0]}); // anticlockwise along the boundary
+                  bf.weight.push_back(face_values.JxW(q));
+                  for (unsigned int a = 0; a < bf.nodes_per_face; ++a)
+                    {
+                      const unsigned int i = fe.face_to_cell_index(a, face);
+                      bf.value.push_back(face_values.shape_value(i, q));
+                      bf.derivative.push_back(face_values.shape_grad(i, q) * t);
+                      boundary_node_length[local[i]] += face_values.shape_value(i, q) * face_values.JxW(q);
+                    }
+                }
+              ++bf.n_faces;
+            }
+    }
 
     // Boundary nodes, anticlockwise, and their tributary lengths.
     const IndexSet on_boundary = DoFTools::extract_boundary_dofs(dofs);

@@ -46,6 +46,30 @@ namespace softpack
     void        parse_parameters(dealii::ParameterHandler &prm);
   };
 
+  /** @brief The discretisation of the soft bodies (one template for all). */
+  struct SoftBodyParameters
+  {
+    unsigned int refinements = 2; // of deal.II's 5-cell disc
+    unsigned int degree      = 2; // of the FE_Q elements
+    double       safety_factor = 0.5; // Δt / (2/ω_max) for the soft bodies
+    bool         selective_integration = true; // volumetric energy with the reduced rule
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    void        parse_parameters(dealii::ParameterHandler &prm);
+  };
+
+  /** @brief The single-grain check (SPEC §7): one soft disc compressed by four walls. */
+  struct SingleGrainParameters
+  {
+    double       final_pressure_over_e = 1.0; // P/E at the end
+    unsigned int n_load_steps          = 40;
+    double       relaxation_damping    = 0.5; // ζ of the mass-proportional damping of the lowest mode
+    double       equilibrium_tolerance = 1e-3; // |P/P_target − 1| and the kinetic-energy bound
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    void        parse_parameters(dealii::ParameterHandler &prm);
+  };
+
   /** @brief Rayleigh damping of the bodies. */
   struct DampingParameters
   {
@@ -105,11 +129,14 @@ namespace softpack
   struct Parameters
   {
     std::string  output_directory = "output";
+    std::string  scene            = "isotropic compression"; // or "single grain"
     unsigned int n_threads        = 0; // 0: all cores
 
     ParticleParameters        particles;
     ContactParameters         contact;
     SoftMaterialParameters    soft_material;
+    SoftBodyParameters        soft_bodies;
+    SingleGrainParameters     single_grain;
     DampingParameters         damping;
     CompressionParameters     compression;
     TimeIntegrationParameters time_integration;

@@ -51,6 +51,25 @@ namespace softpack
     };
     Rule full, reduced;
 
+    /**
+     * The boundary faces, for contact integrated along the boundary (not at nodes only: between
+     * its nodes a curved face can cross a wall, and does at a corner). Per face and quadrature
+     * point: the values of the face's shape functions, their derivatives along the reference
+     * boundary (anticlockwise) and the reference weight (unit radius).
+     */
+    struct BoundaryFaces
+    {
+      unsigned int n_faces = 0, n_points = 0, nodes_per_face = 0;
+      std::vector<unsigned int> nodes;      // [f * nodes_per_face + a]
+      std::vector<double>       value;      // [(f * n_points + q) * nodes_per_face + a]
+      std::vector<double>       derivative; // d/ds, same layout
+      std::vector<double>       weight;     // [f * n_points + q]
+    };
+    BoundaryFaces boundary_faces;
+
+    /** ∫ N_a ds over the boundary for each node (unit radius): its share of a contact line. */
+    std::vector<double> boundary_node_length;
+
     /** Smallest distance between two nodes of a cell (unit radius), for the time-step estimate. */
     double min_node_distance = 0;
 

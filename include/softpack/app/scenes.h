@@ -1,0 +1,14 @@
+#pragma once
+
+#include <string>
+
+namespace softpack
+{
+  struct Parameters;
+
+  /** A packing from a gas (or a saved state) to jammed at σ₀ (SPEC §2). */
+  int run_isotropic_compression(const Parameters &p, const std::string &prm_text, const std::string &prm_file);
+
+  /** One soft disc compressed by four rigid frictionless walls (SPEC §7): single_grain.csv. */
+  int run_single_grain(const Parameters &p);
+} // namespace softpack

@@ -1,0 +1,59 @@
+#pragma once
+
+#include <softpack/material/neo_hookean.h>
+#include <softpack/soft/soft_body_template.h>
+
+#include <cstddef>
+#include <vector>
+
+namespace softpack
+{
+  /**
+   * @brief All soft bodies of one template: nodal state only, stored node after node, body after
+   * body. Internal forces of the neo-Hookean bodies with selective reduced integration
+   * (deviatoric part G(F − F⁻ᵀ) with the full rule, volumetric part λ ln J F⁻ᵀ with the reduced
+   * rule): the forces are the exact gradient of that discrete energy.
+   */
+  class SoftBodies
+  {
+  public:
+    /** @p selective_integration false integrates the whole energy with the full rule (locks at ν → 0.5). */
+    SoftBodies(const SoftBodyTemplate &t, const NeoHookean &material, double density,
+               bool selective_integration = true);
+
+    /** Adds an undeformed disc of radius r centred at (x, y); returns its index. */
+    std::size_t add_body(double x, double y, double r);
+
+    std::size_t n_bodies() const { return radius.size(); }
+    std::size_t n_nodes() const { return x.size(); }
+    std::size_t first_node(std::size_t b) const { return b * tpl.n_nodes(); }
+    const SoftBodyTemplate &shape() const { return tpl; }
+
+    /**
+     * Sets f to minus the internal forces. Returns the smallest J met at a quadrature point and
+     * writes the body it was in to @p body_of_min_j (an inverted element has J ≤ 0).
+     */
+    double internal_forces(std::vector<double> &fx, std::vector<double> &fy, std::size_t &body_of_min_j) const;
+
+    /** Deformed area ∫ J dA (full rule) and perimeter of the boundary polygon. */
+    double area(std::size_t b) const;
+    double perimeter(std::size_t b) const;
+
+    /**
+     * Largest natural frequency of an undeformed body of radius r (lumped mass), by power
+     * iteration on M⁻¹K with K from differences of the internal force: the explicit step limit
+     * is 2/ω_max.
+     */
+    double max_frequency(double r) const;
+
+    std::vector<double> x, y, vx, vy; // node positions and velocities
+    std::vector<double> mass;         // lumped nodal masses
+    std::vector<double> radius;       // reference radius of each body
+
+  private:
+    const SoftBodyTemplate &tpl;
+    NeoHookean              law;
+    double                  density;
+    bool                    selective;
+  };
+} // namespace softpack

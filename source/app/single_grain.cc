@@ -1,0 +1,198 @@
+// The single-grain check (SPEC §7): one neo-Hookean disc in a square of four rigid frictionless
+// walls, compressed isotropically through a sequence of equilibrium states up to P/E, with φ
+// from the deformed area ∫J dA.
+#include <softpack/app/scenes.h>
+#include <softpack/base/input_error.h>
+#include <softpack/base/parameters.h>
+#include <softpack/base/progress.h>
+#include <softpack/io/csv_writer.h>
+#include <softpack/io/json_writer.h>
+#include <softpack/scene/domain.h>
+#include <softpack/soft/soft_bodies.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+namespace softpack
+{
+  int run_single_grain(const Parameters &p)
+  {
+    const auto &sg = p.single_grain;
+    const double E = p.soft_material.youngs_modulus;
+    const double R = 0.5 * p.particles.mean_diameter, rho = p.particles.density;
+    const NeoHookean       law(E, p.soft_material.poissons_ratio);
+    const SoftBodyTemplate shape(p.soft_bodies.refinements, p.soft_bodies.degree);
+    SoftBodies             grain(shape, law, rho, p.soft_bodies.selective_integration);
+    grain.add_body(0, 0, R);
+
+    const std::string dir = p.output_directory;
+    std::filesystem::create_directories(dir);
+
+    // Wall penalty per unit boundary length: k_n / D̄, so that a flat contact one diameter wide
+    // has the disc contact's stiffness k_n (doc/theory.md). Integrated along the boundary faces.
+    const double k_wall = p.contact.normal_modulus / p.particles.mean_diameter;
+    const auto  &faces  = shape.boundary_faces;
+    double       omega2_wall = 0;
+    for (std::size_t i = 0; i < shape.n_nodes(); ++i)
+      omega2_wall = std::max(omega2_wall, k_wall * shape.boundary_node_length[i] * R / grain.mass[i]);
+    const double omega_max = std::sqrt(std::pow(grain.max_frequency(R), 2) + omega2_wall);
+    const double dt        = p.soft_bodies.safety_factor * 2 / omega_max;
+    // Mass-proportional damping at ζ of the lowest shear mode, ω₁ ≈ c_s / R.
+    const double omega_low = std::sqrt(law.shear_modulus() / rho) / R;
+    const double alpha     = 2 * sg.relaxation_damping * omega_low;
+
+    Domain box{-R, R, -R, R};
+    const std::size_t n = grain.n_nodes();
+    std::vector<double> fx, fy;
+    std::array<double, 4> wall_force{};
+    auto forces = [&]() {
+      std::size_t  body;
+      const double min_j = grain.internal_forces(fx, fy, body);
+      if (!(min_j > 0))
+        throw RunAborted("soft body " + std::to_string(body) + " has an inverted element (J = " +
+                         std::to_string(min_j) + " <= 0): lower Single grain/Final pressure over E, "
+                         "refine the template, or reduce Soft bodies/Safety factor");
+      wall_force = {0, 0, 0, 0};
+      const unsigned int m = faces.nodes_per_face;
+      for (unsigned int f = 0; f < faces.n_faces; ++f)
+        for (unsigned int q = 0; q < faces.n_points; ++q)
+          {
+            const std::size_t fq = f * faces.n_points + q;
+            double px = 0, py = 0, tx = 0, ty = 0;
+            for (unsigned int a = 0; a < m; ++a)
+              {
+                const unsigned int i = faces.nodes[f * m + a];
+                px += faces.value[fq * m + a] * grain.x[i];
+                py += faces.value[fq * m + a] * grain.y[i];
+                tx += faces.derivative[fq * m + a] * grain.x[i];
+                ty += faces.derivative[fq * m + a] * grain.y[i];
+              }
+            // Current length element: |dx/ds| ds (the radius cancels).
+            const double ds = std::hypot(tx, ty) * faces.weight[fq];
+            const double d[4] = {box.x_min - px, px - box.x_max, box.y_min - py, py - box.y_max};
+            for (unsigned int w = 0; w < 4; ++w)
+              if (d[w] > 0)
+                {
+                  const double f_line = k_wall * d[w] * ds;
+                  wall_force[w] += f_line;
+                  for (unsigned int a = 0; a < m; ++a)
+                    {
+                      const unsigned int i = faces.nodes[f * m + a];
+                      const double       share = faces.value[fq * m + a] * f_line;
+                      if (w < 2)
+                        fx[i] += (w == 0 ? share : -share);
+                      else
+                        fy[i] += (w == 2 ? share : -share);
+                    }
+                }
+          }
+      for (std::size_t i = 0; i < n; ++i)
+        {
+          fx[i] -= alpha * grain.mass[i] * grain.vx[i];
+          fy[i] -= alpha * grain.mass[i] * grain.vy[i];
+        }
+    };
+    auto pressure = [&]() {
+      return 0.25 * ((wall_force[0] + wall_force[1]) / box.height() + (wall_force[2] + wall_force[3]) / box.width());
+    };
+
+    CsvWriter curve(dir + "/single_grain.csv", {"P_over_E", "phi", "area_ratio"});
+    const double area0 = grain.area(0);
+    curve.row({0.0, area0 / box.area(), 1.0});
+
+    Progress progress(std::cout, p.output.progress_interval, !p.output.testing);
+    if (!p.output.testing)
+      std::cout << "softpack run: single grain, " << shape.n_nodes() << " nodes (" << shape.n_cells()
+                << " cells of degree " << p.soft_bodies.degree << ", " << shape.boundary_nodes.size()
+                << " on the boundary), dt = " << dt << " s\n";
+
+    // Displacement control: each load step shrinks the box by a strain increment, spread over
+    // a ramp of steps (walls and nodes strained affinely about the centre), then holds the walls
+    // until the grain is at rest, and records the equilibrium (P, φ). A stress servo lags the
+    // grain's own dynamics and rings; a prescribed box does not. The increment comes from the
+    // secant stiffness of the last step, so the load steps are about evenly spaced in P.
+    const unsigned long ramp_steps = 2000, max_steps_per_load = p.time_integration.max_steps;
+    const double        p_final = E * sg.final_pressure_over_e, dp = p_final / sg.n_load_steps;
+    double              increment = 0.005, last_p = 0, last_strain = 0, strain = 0;
+    unsigned long       total_steps = 0;
+    unsigned int        level = 0;
+    forces();
+    while (pressure() < p_final * (1 - 1e-9))
+      {
+        ++level;
+        if (level > 100 * sg.n_load_steps)
+          throw RunAborted("the single grain did not reach P/E = " + std::to_string(sg.final_pressure_over_e));
+        const double s = std::pow(1 - increment, 1.0 / ramp_steps);
+        bool         settled = false;
+        unsigned long step = 0;
+        double        ke = 0, p_check = -1;
+        for (; step < max_steps_per_load && !settled; ++step)
+          {
+            const double scale = step < ramp_steps ? s : 1.0;
+            for (std::size_t i = 0; i < n; ++i)
+              {
+                grain.vx[i] += 0.5 * dt * fx[i] / grain.mass[i];
+                grain.vy[i] += 0.5 * dt * fy[i] / grain.mass[i];
+                grain.x[i] = (grain.x[i] + dt * grain.vx[i]) * scale;
+                grain.y[i] = (grain.y[i] + dt * grain.vy[i]) * scale;
+              }
+            box = Domain{box.x_min * scale, box.x_max * scale, box.y_min * scale, box.y_max * scale};
+            forces();
+            ke = 0;
+            for (std::size_t i = 0; i < n; ++i)
+              {
+                grain.vx[i] += 0.5 * dt * fx[i] / grain.mass[i];
+                grain.vy[i] += 0.5 * dt * fy[i] / grain.mass[i];
+                ke += 0.5 * grain.mass[i] * (grain.vx[i] * grain.vx[i] + grain.vy[i] * grain.vy[i]);
+              }
+            // At rest: kinetic energy a tiny fraction of the work P·A, and P steady over 500 steps.
+            if (step >= ramp_steps && step % 500 == 0)
+              {
+                const double pn = pressure();
+                settled = ke < 1e-6 * sg.equilibrium_tolerance * std::max(pn, dp) * area0 &&
+                          std::abs(pn - p_check) < sg.equilibrium_tolerance * std::max(pn, dp);
+                p_check = pn;
+              }
+          }
+        total_steps += step;
+        if (!settled)
+          throw RunAborted("load step " + std::to_string(level) + " did not come to rest in Maximum number of steps = " +
+                           std::to_string(max_steps_per_load) + " (kinetic energy " + std::to_string(ke) + " J/m)");
+        strain = 1 - box.width() / (2 * R);
+        const double a = grain.area(0), pn = pressure();
+        curve.row({pn / E, a / box.area(), a / area0});
+        // Next increment from the secant stiffness, within [1e-4, 0.02].
+        if (pn > last_p)
+          increment = std::clamp(std::min(dp, p_final - pn + 1e-6 * dp) * (strain - last_strain) / (pn - last_p), 1e-4, 0.02);
+        last_p = pn, last_strain = strain;
+        if (progress.due())
+          {
+            char line[160];
+            std::snprintf(line, sizeof line, "load step %u  P/E %.4f  phi %.5f", level, pn / E, a / box.area());
+            progress.print(line, progress.elapsed() / std::max(1e-9, pn) * (p_final - pn));
+          }
+      }
+
+    const double a = grain.area(0), perimeter = grain.perimeter(0);
+    JsonObject   summary;
+    summary.add("P_over_E", pressure() / E);
+    summary.add("phi", a / box.area());
+    summary.add("area_ratio", a / area0);
+    summary.add("sphericity", 4 * M_PI * a / (perimeter * perimeter));
+    summary.add("n_nodes", shape.n_nodes());
+    summary.add("time_step", dt);
+    summary.add("steps", total_steps);
+    summary.add("wall_seconds", progress.elapsed());
+    summary.write_atomically(dir + "/summary.json");
+    std::printf("single grain: P/E %.6f  phi %.6f  area_ratio %.6f  sphericity %.6f\n", pressure() / E,
+                a / box.area(), a / area0, 4 * M_PI * a / (perimeter * perimeter));
+    if (!p.output.testing)
+      std::printf("%lu steps, %.1f s, %s/single_grain.csv\n", total_steps, progress.elapsed(), dir.c_str());
+    return 0;
+  }
+} // namespace softpack

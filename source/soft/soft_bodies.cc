@@ -1,0 +1,187 @@
+#include <softpack/soft/soft_bodies.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace softpack
+{
+  SoftBodies::SoftBodies(const SoftBodyTemplate &t, const NeoHookean &material, const double rho,
+                         const bool selective_integration)
+    : tpl(t)
+    , law(material)
+    , density(rho)
+    , selective(selective_integration)
+  {}
+
+  std::size_t SoftBodies::add_body(const double cx, const double cy, const double r)
+  {
+    for (std::size_t k = 0; k < tpl.n_nodes(); ++k)
+      {
+        x.push_back(cx + r * tpl.reference_x[k]);
+        y.push_back(cy + r * tpl.reference_y[k]);
+        vx.push_back(0);
+        vy.push_back(0);
+        mass.push_back(density * r * r * tpl.lumped_mass[k]);
+      }
+    radius.push_back(r);
+    return radius.size() - 1;
+  }
+
+  double SoftBodies::internal_forces(std::vector<double> &fx, std::vector<double> &fy, std::size_t &worst_body) const
+  {
+    const unsigned int n_shape = tpl.nodes_per_cell();
+    const double       G = law.shear_modulus(), lambda = law.lambda();
+    double             min_j = std::numeric_limits<double>::max();
+    fx.assign(n_nodes(), 0.0);
+    fy.assign(n_nodes(), 0.0);
+    std::vector<double> ex(n_shape), ey(n_shape), gx(n_shape), gy(n_shape);
+
+    for (std::size_t b = 0; b < n_bodies(); ++b)
+      {
+        const std::size_t offset = first_node(b);
+        const double      r = radius[b], inv_r = 1 / r;
+        for (std::size_t c = 0; c < tpl.n_cells(); ++c)
+          {
+            const unsigned int *nodes = &tpl.cell_nodes[c * n_shape];
+            for (unsigned int a = 0; a < n_shape; ++a)
+              {
+                ex[a] = x[offset + nodes[a]];
+                ey[a] = y[offset + nodes[a]];
+                gx[a] = gy[a] = 0;
+              }
+            // One pass per rule: the full rule carries G(F − F⁻ᵀ), the reduced one λ ln J F⁻ᵀ.
+            for (const bool volumetric : {false, true})
+              {
+                const auto &rule = volumetric && selective ? tpl.reduced : tpl.full;
+                for (unsigned int q = 0; q < rule.n_points; ++q)
+                  {
+                    const std::size_t cq = c * rule.n_points + q;
+                    const double *dx = &rule.grad_x[cq * n_shape], *dy = &rule.grad_y[cq * n_shape];
+                    double F00 = 0, F01 = 0, F10 = 0, F11 = 0;
+                    for (unsigned int a = 0; a < n_shape; ++a)
+                      {
+                        F00 += ex[a] * dx[a];
+                        F01 += ex[a] * dy[a];
+                        F10 += ey[a] * dx[a];
+                        F11 += ey[a] * dy[a];
+                      }
+                    F00 *= inv_r, F01 *= inv_r, F10 *= inv_r, F11 *= inv_r;
+                    const double J = F00 * F11 - F01 * F10;
+                    if (J < min_j)
+                      {
+                        min_j      = J;
+                        worst_body = b;
+                      }
+                    // F⁻ᵀ = [[F11, −F10], [−F01, F00]] / J
+                    const double i00 = F11 / J, i01 = -F10 / J, i10 = -F01 / J, i11 = F00 / J;
+                    double P00, P01, P10, P11;
+                    if (volumetric)
+                      {
+                        const double s = lambda * std::log(std::max(J, 1e-300));
+                        P00 = s * i00, P01 = s * i01, P10 = s * i10, P11 = s * i11;
+                      }
+                    else
+                      {
+                        P00 = G * (F00 - i00), P01 = G * (F01 - i01), P10 = G * (F10 - i10), P11 = G * (F11 - i11);
+                      }
+                    // f_a = − ∫ P ∇N_a dA, ∇N = g/r, dA = w r²: factor w r.
+                    const double w = rule.weight[cq] * r;
+                    for (unsigned int a = 0; a < n_shape; ++a)
+                      {
+                        gx[a] -= w * (P00 * dx[a] + P01 * dy[a]);
+                        gy[a] -= w * (P10 * dx[a] + P11 * dy[a]);
+                      }
+                  }
+              }
+            for (unsigned int a = 0; a < n_shape; ++a)
+              {
+                fx[offset + nodes[a]] += gx[a];
+                fy[offset + nodes[a]] += gy[a];
+              }
+          }
+      }
+    return min_j;
+  }
+
+  double SoftBodies::area(const std::size_t b) const
+  {
+    const unsigned int n_shape = tpl.nodes_per_cell();
+    const std::size_t  offset  = first_node(b);
+    const double       r       = radius[b];
+    double             a_sum   = 0;
+    for (std::size_t c = 0; c < tpl.n_cells(); ++c)
+      for (unsigned int q = 0; q < tpl.full.n_points; ++q)
+        {
+          const std::size_t cq = c * tpl.full.n_points + q;
+          double F00 = 0, F01 = 0, F10 = 0, F11 = 0;
+          for (unsigned int a = 0; a < n_shape; ++a)
+            {
+              const unsigned int k = offset + tpl.cell_nodes[c * n_shape + a];
+              F00 += x[k] * tpl.full.grad_x[cq * n_shape + a];
+              F01 += x[k] * tpl.full.grad_y[cq * n_shape + a];
+              F10 += y[k] * tpl.full.grad_x[cq * n_shape + a];
+              F11 += y[k] * tpl.full.grad_y[cq * n_shape + a];
+            }
+          // J dA with ∇ = g/r and dA = w r²: (F·/r²) w r² = det of the raw sums × w.
+          a_sum += (F00 * F11 - F01 * F10) * tpl.full.weight[cq];
+        }
+    return a_sum;
+  }
+
+  double SoftBodies::perimeter(const std::size_t b) const
+  {
+    const std::size_t offset = first_node(b), n = tpl.boundary_nodes.size();
+    double            p      = 0;
+    for (std::size_t k = 0; k < n; ++k)
+      {
+        const std::size_t i = offset + tpl.boundary_nodes[k], j = offset + tpl.boundary_nodes[(k + 1) % n];
+        p += std::hypot(x[j] - x[i], y[j] - y[i]);
+      }
+    return p;
+  }
+
+  double SoftBodies::max_frequency(const double r) const
+  {
+    SoftBodies probe(tpl, law, density, selective);
+    probe.add_body(0, 0, r);
+    const std::size_t   n = probe.n_nodes();
+    const auto          x0 = probe.x, y0 = probe.y;
+    std::vector<double> ux(n), uy(n), fpx, fpy, fmx, fmy;
+    std::mt19937        rng(1);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (std::size_t k = 0; k < n; ++k)
+      ux[k] = u(rng), uy[k] = u(rng);
+    const double h      = 1e-9 * r;
+    double       lambda = 0;
+    std::size_t  unused;
+    for (int it = 0; it < 200; ++it)
+      {
+        double norm = 0;
+        for (std::size_t k = 0; k < n; ++k)
+          norm += ux[k] * ux[k] + uy[k] * uy[k];
+        norm = std::sqrt(norm);
+        for (std::size_t k = 0; k < n; ++k)
+          {
+            ux[k] /= norm, uy[k] /= norm;
+            probe.x[k] = x0[k] + h * ux[k], probe.y[k] = y0[k] + h * uy[k];
+          }
+        probe.internal_forces(fpx, fpy, unused);
+        for (std::size_t k = 0; k < n; ++k)
+          probe.x[k] = x0[k] - h * ux[k], probe.y[k] = y0[k] - h * uy[k];
+        probe.internal_forces(fmx, fmy, unused);
+        // u ← M⁻¹ K u with K u = −(f(+h) − f(−h))/(2h); for unit u, |M⁻¹ K u| tends to the
+        // largest eigenvalue ω²_max (M⁻¹K is similar to the symmetric M^-½ K M^-½).
+        double growth = 0;
+        for (std::size_t k = 0; k < n; ++k)
+          {
+            ux[k] = -(fpx[k] - fmx[k]) / (2 * h) / probe.mass[k];
+            uy[k] = -(fpy[k] - fmy[k]) / (2 * h) / probe.mass[k];
+            growth += ux[k] * ux[k] + uy[k] * uy[k];
+          }
+        lambda = std::sqrt(growth);
+      }
+    return std::sqrt(lambda);
+  }
+} // namespace softpack
