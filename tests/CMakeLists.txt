@@ -2,6 +2,7 @@
 add_subdirectory(dem)
 add_subdirectory(run)
 add_subdirectory(input)
+add_subdirectory(analysis)
 
 # Every parameter file a user is given must parse.
 file(GLOB _prm_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/prm/*.prm ${CMAKE_SOURCE_DIR}/tutorials/*/*.prm)

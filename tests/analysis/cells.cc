@@ -1,0 +1,276 @@
+// Cells, quadrons, stresses and fits on networks whose answers are known exactly: the three
+// regular lattices on a torus and as open patches, a small irregular network worked by hand,
+// wall and dangling-chain cases, and fits to samples drawn from known laws.
+#include <softpack/analysis/cell_network.h>
+#include <softpack/analysis/cell_stress.h>
+#include <softpack/analysis/quadrons.h>
+#include <softpack/statistics/cell_order_distribution.h>
+#include <softpack/statistics/gamma_fit.h>
+#include <softpack/statistics/weibull_fit.h>
+
+#include <boost/math/distributions/gamma.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+
+using namespace softpack;
+
+namespace
+{
+  int n_failed = 0;
+
+  // Exact geometry: a tolerance of 1e-9 covers round-off in sums of O(100) terms.
+  void check(const std::string &what, const double value, const double expected, const double tol = 1e-9)
+  {
+    const bool ok = std::abs(value - expected) <= tol;
+    n_failed += !ok;
+    std::printf("%-48s %12.6f  %s\n", what.c_str(), value, ok ? "ok" : "FAILED");
+  }
+
+  void add_contact(ContactNetwork &net, const PeriodicBox &box, int i, int j, const Vector2 &point, double force = 1)
+  {
+    // A force of `force` pushing j away from i along the line of centres (compression).
+    Vector2 n = j >= 0 ? box.difference({{net.bodies[j].x, net.bodies[j].y}}, {{net.bodies[i].x, net.bodies[i].y}}) :
+                         box.difference(point, {{net.bodies[i].x, net.bodies[i].y}});
+    const double len = std::hypot(n[0], n[1]);
+    net.contacts.push_back({i, j, point[0], point[1], force * n[0] / len, force * n[1] / len, force, 0});
+  }
+
+  /** Discs of radius 1 touching at distance 2: triangular, square or honeycomb, on a torus or open. */
+  ContactNetwork lattice(const std::string &kind, int nx, int ny, PeriodicBox &box, bool periodic)
+  {
+    ContactNetwork net;
+    const double   d = 2, s3 = std::sqrt(3.0);
+    double         lx = 0, ly = 0;
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        {
+          if (kind == "triangular")
+            net.bodies.push_back({d * (i + 0.5 * (j % 2)), d * s3 / 2 * j, M_PI, 1, false});
+          else if (kind == "square")
+            net.bodies.push_back({d * i, d * j, M_PI, 1, false});
+          else // honeycomb: a two-disc basis on a triangular lattice of spacing √3 d
+            for (const double b : {0.0, d})
+              net.bodies.push_back({s3 * d * (i + 0.5 * (j % 2)), 1.5 * d * j + b, M_PI, 1, false});
+        }
+    if (kind == "triangular")
+      lx = d * nx, ly = d * s3 / 2 * ny;
+    else if (kind == "square")
+      lx = d * nx, ly = d * ny;
+    else
+      lx = s3 * d * nx, ly = 1.5 * d * ny;
+    box = {periodic, lx, ly, 0, 0};
+    net.domain = {-1, lx + 1, -1, ly + 1};
+    for (int i = 0; i < int(net.bodies.size()); ++i)
+      for (int j = i + 1; j < int(net.bodies.size()); ++j)
+        {
+          const Vector2 xi{{net.bodies[i].x, net.bodies[i].y}};
+          const Vector2 dx = box.difference({{net.bodies[j].x, net.bodies[j].y}}, xi);
+          if (std::hypot(dx[0], dx[1]) < 1.01 * d)
+            add_contact(net, box, i, j, xi + 0.5 * dx);
+        }
+    return net;
+  }
+
+  void lattice_case(const std::string &kind, int nx, int ny, unsigned order, double quadron_area,
+                    double cell_area, double stress)
+  {
+    PeriodicBox box;
+    const auto  net = lattice(kind, nx, ny, box, true);
+    CellNetworkOptions options;
+    options.periodic = box;
+    const auto cn = build_cell_network(net, options);
+    const auto qs = compute_quadrons(cn);
+    const auto st = compute_cell_stresses(net, cn, qs);
+    std::printf("# %s lattice on a %d x %d torus, %zu discs\n", kind.c_str(), nx, ny, net.bodies.size());
+    unsigned wrong_order = 0;
+    double   max_area_error = 0, max_quadron_error = 0;
+    for (const auto &c : cn.cells)
+      {
+        wrong_order += c.order != order;
+        max_area_error = std::max(max_area_error, std::abs(c.area - cell_area));
+      }
+    for (const auto &q : qs.quadrons)
+      max_quadron_error = std::max(max_quadron_error, std::abs(q.area - quadron_area));
+    // On the torus every face is a cell, E = nF/2 and V − E + F = 0, so F = 2N/(n − 2).
+    check("  cells / (2 N / (n - 2))", cn.cells.size() / (2.0 * net.bodies.size() / (order - 2)), 1);
+    check("  cells of another order", wrong_order, 0);
+    check("  Euler characteristic V - E + F (torus: 0)", cn.euler_characteristic_defect(), 0);
+    check("  max |cell area - exact|", max_area_error, 0);
+    check("  max |A_q - exact|", max_quadron_error, 0);
+    check("  sum A_q / box area", qs.total_area / box.area(), 1);
+    check("  region area from faces / box area", cn.region_area() / box.area(), 1);
+    check("  cell sigma_xx / exact", st.cells[0].stress[0] / stress, 1);
+    check("  cell sigma_yy / exact", st.cells[0].stress[1] / stress, 1);
+    check("  cell sigma_xy", st.cells[0].stress[2], 0);
+    check("  mean h", st.mean_h, 0);
+  }
+
+  Vector2 p(double x, double y) { return {{x, y}}; }
+} // namespace
+
+int main()
+{
+  // Discs of radius 1, contact force F = 1 along each bond. σ_g = r F Σ n⊗n / A_g:
+  // triangular Σ n⊗n = 3I, A_g = 2√3 (area per site); square 2I, A_g = 4; honeycomb (3/2)I,
+  // A_g = 3√3. Cells are the polygons of bond midpoints: triangles of side 1 (√3/4), squares
+  // of diagonal 2 (2), hexagons of side √3 (9√3/2). Quadrons: ½ |R||r| with R ⊥ r:
+  // ½ (2/√3)(1), ½ √2 √2, ½ (2)(√3).
+  const double s3 = std::sqrt(3.0);
+  lattice_case("triangular", 6, 6, 3, 1 / s3, s3 / 4, 3 / (2 * s3));
+  lattice_case("square", 5, 6, 4, 1, 2, 0.5);
+  lattice_case("honeycomb", 4, 4, 6, s3, 4.5 * s3, 1.5 / (3 * s3));
+
+  // Open 5 x 5 square patch: 16 cells, the outer face is none; the quadrons tile the region
+  // whose boundary runs q → ρ_g → q' along the outer face.
+  {
+    PeriodicBox box;
+    const auto  net = lattice("square", 5, 5, box, false);
+    const auto  cn  = build_cell_network(net);
+    const auto  qs  = compute_quadrons(cn);
+    std::printf("# open square patch 5 x 5\n");
+    check("  cells", cn.cells.size(), 16);
+    check("  faces (cells + outer)", cn.faces.size(), 17);
+    check("  Euler V - E + F - 1 - components", cn.euler_characteristic_defect(), 0);
+    check("  sum A_q / region area", qs.total_area / cn.region_area(), 1);
+    check("  inverted quadrons", qs.n_inverted, 0);
+  }
+  // Open triangular patch 6 x 5 with the left column on a wall: 2 (nx−1)(ny−1) cells; the
+  // wall faces the outer face only, so no cell is lost.
+  {
+    PeriodicBox box;
+    auto        net = lattice("triangular", 6, 5, box, false);
+    for (int j = 0; j < 5; ++j)
+      add_contact(net, box, 6 * j, wall_left, p(net.bodies[6 * j].x - 1, net.bodies[6 * j].y));
+    const auto cn = build_cell_network(net);
+    std::printf("# open triangular patch 6 x 5, left column on a wall\n");
+    check("  cells", cn.cells.size(), 40);
+    check("  wall contacts", cn.n_wall_contacts, 5);
+    check("  sum A_q / region area", compute_quadrons(cn).total_area / cn.region_area(), 1);
+  }
+  // A ring of four with a disc inside joined to A: with a second contact (to C) it splits the
+  // ring into two cells; with a wall contact instead it is a dangling chain to a wall, pruned,
+  // and the face it hung in touches that wall, so it is no cell.
+  for (const bool wall : {false, true})
+    {
+      ContactNetwork net;
+      PeriodicBox    box;
+      for (const auto &x : {p(0, 0), p(2, 0), p(2, 2), p(0, 2), p(0.8, 0.8)})
+        net.bodies.push_back({x[0], x[1], M_PI, 1, false});
+      net.domain = {-5, 5, -5, 5};
+      add_contact(net, box, 0, 1, p(1, 0));
+      add_contact(net, box, 1, 2, p(2, 1));
+      add_contact(net, box, 2, 3, p(1, 2));
+      add_contact(net, box, 3, 0, p(0, 1));
+      add_contact(net, box, 0, 4, p(0.4, 0.4));
+      add_contact(net, box, 4, wall_right, p(1.2, 1.2));
+      if (!wall) // rattler rule: the dangling disc needs a second contact to stay; give it one to a ring disc
+        net.contacts.back() = {4, 2, 1.4, 1.4, 0.7, 0.7, 1, 0};
+      const auto cn = build_cell_network(net);
+      std::printf("# ring of four with a dangling disc%s\n", wall ? " on a wall" : "");
+      check("  cells", cn.cells.size(), wall ? 0 : 2);
+      check("  pruned", cn.n_pruned, wall ? 1 : 0);
+    }
+
+  // Hand-worked: a quadrilateral ring A B C D with a centre disc E joined to all four. Contact
+  // points AB (1,0), BC (2.2,1.1), CD (1.1,2), DA (−0.1,0.9); EA (0.5,0.5), EB (1.5,0.5),
+  // EC (1.7,1.6), ED (0.4,1.4). Four triangular cells; cell ABE has vertices (1,0), (1.5,0.5),
+  // (0.5,0.5): area ½·1·0.5 = 0.25, ρ_c = (1, 1/3). ρ_A = mean of (1,0),(−0.1,0.9),(0.5,0.5)
+  // = (7/15, 7/15); A's quadron in ABE: R = (8/15, −2/15), r = (1,0)−(0.5,0.5) = (0.5,−0.5):
+  // |R × r|/2 = |−4/15 + 1/15|/2 = 0.1. Sums by hand: cells 0.25 + 0.325 + 0.32 + 0.25,
+  // A_E = 1.526667, Σ A_q = 2.29. σ_E = (1/A_E) Σ ℓ ⊗ n with unit forces along the spokes:
+  // {1.140724, 0.865655, 0.086379} (sums of four products, carried out to 6 digits).
+  {
+    ContactNetwork net;
+    PeriodicBox    box;
+    for (const auto &x : {p(0, 0), p(2, 0), p(2.4, 2.2), p(-0.2, 1.8), p(1.05, 1.0)})
+      net.bodies.push_back({x[0], x[1], M_PI, 1, false});
+    net.domain = {-5, 5, -5, 5};
+    add_contact(net, box, 0, 1, p(1, 0));
+    add_contact(net, box, 1, 2, p(2.2, 1.1));
+    add_contact(net, box, 2, 3, p(1.1, 2.0));
+    add_contact(net, box, 3, 0, p(-0.1, 0.9));
+    add_contact(net, box, 4, 0, p(0.5, 0.5));
+    add_contact(net, box, 4, 1, p(1.5, 0.5));
+    add_contact(net, box, 4, 2, p(1.7, 1.6));
+    add_contact(net, box, 4, 3, p(0.4, 1.4));
+    const auto cn = build_cell_network(net);
+    const auto qs = compute_quadrons(cn);
+    const auto st = compute_cell_stresses(net, cn, qs);
+    std::printf("# hand-worked irregular network\n");
+    check("  cells", cn.cells.size(), 4);
+    double total = 0, order = 0;
+    for (const auto &c : cn.cells)
+      total += c.area, order += c.order;
+    check("  sum of cell areas", total, 1.145);
+    check("  mean order", order / cn.cells.size(), 3);
+    for (const auto &c : cn.cells)
+      if (std::abs(c.centroid[0] - 1) < 1e-12)
+        check("  cell ABE centroid y", c.centroid[1], 1.0 / 3);
+    for (const auto &q : qs.quadrons)
+      if (q.particle == 0 && std::abs(cn.cells[q.cell].centroid[1] - 1.0 / 3) < 1e-12)
+        check("  quadron of A in cell ABE", q.area, 0.1);
+    check("  A_E", qs.particle_area[4], 1.526667, 1e-6); // hand sums carried to 6 digits
+    check("  sum A_q", qs.total_area, 2.29);
+    check("  sum A_q / region area", qs.total_area / cn.region_area(), 1);
+    check("  sigma_E xx", st.particle_stress[4][0], 1.140724, 1e-6);
+    check("  sigma_E yy", st.particle_stress[4][1], 0.865655, 1e-6);
+    check("  sigma_E xy", st.particle_stress[4][2], 0.086379, 1e-6);
+  }
+
+  // Max entropy: the solved λ₂ must reproduce n̄ and normalise; n̄ = (3 + C)/2 is uniform (λ₂ = 0).
+  {
+    std::printf("# max-entropy cell-order distribution\n");
+    for (const double nbar : {3.6, 4.5, 5.5, 7.9})
+      {
+        const auto d = max_entropy_distribution(nbar, 8);
+        double     sum = 0, mean = 0;
+        for (const auto &e : d.p)
+          sum += e.second, mean += e.first * e.second;
+        check("  n = " + std::to_string(nbar).substr(0, 3) + ": sum P", sum, 1, 1e-12);
+        check("  n = " + std::to_string(nbar).substr(0, 3) + ": mean", mean, nbar, 1e-9);
+      }
+    check("  n = 5.5, C = 8: lambda2", max_entropy_distribution(5.5, 8).lambda2, 0, 1e-9);
+    check("  n = 3, C = 8: P(3)", max_entropy_distribution(3, 8).p.at(3), 1, 0);
+  }
+
+  // Fits: 200 samples of 400 from Γ(α = 2.5, mean 1) and Weibull(m = 1.8, v = 1.1), drawn by
+  // inverse CDF from mt19937 (fully specified, so the same on any platform). A 95 % interval
+  // covers the truth in 190 ± 3.1 (binomial s.d.) of 200 fits: 180–199 is a 3-s.d. window.
+  {
+    std::mt19937 rng(12345);
+    auto         uniform = [&]() { return (rng() + 0.5) / 4294967296.0; };
+    const boost::math::gamma_distribution<double> gamma(2.5, 1 / 2.5);
+    unsigned cover_a = 0, cover_m = 0, cover_v = 0;
+    double   mean_a = 0, mean_m = 0, mean_v = 0;
+    for (int rep = 0; rep < 200; ++rep)
+      {
+        std::vector<double> g, w;
+        for (int k = 0; k < 400; ++k)
+          {
+            g.push_back(boost::math::quantile(gamma, uniform()));
+            w.push_back(1.1 * std::pow(-std::log(1 - uniform()), 1 / 1.8));
+          }
+        const auto fg = fit_gamma_unit_mean(g);
+        const auto fw = fit_weibull(w);
+        cover_a += fg.alpha_low <= 2.5 && 2.5 <= fg.alpha_high;
+        cover_m += fw.m_low <= 1.8 && 1.8 <= fw.m_high;
+        cover_v += fw.v_low <= 1.1 && 1.1 <= fw.v_high;
+        mean_a += fg.alpha / 200, mean_m += fw.m / 200, mean_v += fw.v / 200;
+      }
+    std::printf("# fits to 200 samples of 400\n");
+    // The mean of 200 estimates: s.e. of one α̂ ≈ 0.17, of the mean 0.012 (plus an O(1/n) bias
+    // of the MLE ≈ 3α/n = 0.02): 0.06 is 3 s.e. + bias. m̂: s.e. 0.07, mean 0.005, bias ~0.006.
+    check("  mean alpha (truth 2.5)", mean_a, 2.5, 0.06);
+    check("  mean m (truth 1.8)", mean_m, 1.8, 0.03);
+    check("  mean v (truth 1.1)", mean_v, 1.1, 0.01);
+    check("  alpha intervals covering the truth / 200", cover_a, 190, 10);
+    check("  m intervals covering the truth / 200", cover_m, 190, 10);
+    check("  v intervals covering the truth / 200", cover_v, 190, 10);
+  }
+
+  std::printf("%s\n", n_failed ? "SOME CHECKS FAILED" : "all checks passed");
+  return n_failed ? 1 : 0;
+}
