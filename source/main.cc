@@ -4,6 +4,7 @@
 
 #include <iostream>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -11,6 +12,9 @@ namespace
     "usage:\n"
     "  softpack run FILE.prm             run the scene the file describes\n"
     "  softpack FILE.prm                 the same\n"
+    "  softpack analyse SNAPSHOT.h5 [-o DIR]\n"
+    "  softpack analyse --particles P.csv --contacts C.csv [--periodic LX,LY [--origin X0,Y0]] [-o DIR]\n"
+    "                                    cell analysis: analysis.json, cells.csv, quadrons.csv\n"
     "  softpack export SNAPSHOT.h5 DIR   write DIR/particles.csv and DIR/contacts.csv\n"
     "  softpack --validate FILE.prm      check a parameter file without running it\n"
     "  softpack --print-parameters       the parameter manual\n";
@@ -27,6 +31,8 @@ int main(int argc, char **argv)
         return softpack::validate_command(argv[2]);
       if (command == "run" && argc == 3)
         return softpack::run_command(argv[2]);
+      if (command == "analyse" && argc >= 3)
+        return softpack::analyse_command(std::vector<std::string>(argv + 2, argv + argc));
       if (command == "export" && argc == 4)
         return softpack::export_command(argv[2], argv[3]);
       if (argc == 2 && command.size() > 4 && command.substr(command.size() - 4) == ".prm")

@@ -4,6 +4,8 @@
 
 #include <deal.II/base/hdf5.h>
 
+#include <hdf5.h>
+
 #include <filesystem>
 
 namespace softpack
@@ -32,6 +34,103 @@ namespace softpack
       std::vector<T> v = g.open_dataset(name).read<std::vector<T>>();
       v.resize(n);
       return v;
+    }
+
+    /**
+     * What makes @p path not a snapshot, or "" if its layout is complete. Checked with the C API
+     * first because deal.II's HDF5 objects abort the program (MPI_Abort) when an exception
+     * passes while they are open: a missing dataset must be found before they exist.
+     */
+    std::string string_attribute(const hid_t object, const char *name)
+    {
+      const hid_t a = H5Aopen(object, name, H5P_DEFAULT), t = H5Aget_type(a);
+      std::string value;
+      if (H5Tis_variable_str(t) > 0)
+        {
+          char       *buffer = nullptr;
+          const hid_t memory = H5Tcopy(H5T_C_S1);
+          H5Tset_size(memory, H5T_VARIABLE);
+          H5Tset_cset(memory, H5Tget_cset(t)); // deal.II and h5py write UTF-8
+          if (H5Aread(a, memory, &buffer) >= 0 && buffer)
+            {
+              value = buffer;
+              H5free_memory(buffer);
+            }
+          H5Tclose(memory);
+        }
+      else
+        {
+          std::string buffer(H5Tget_size(t), '\0');
+          if (H5Aread(a, t, buffer.data()) >= 0)
+            value = buffer.c_str();
+        }
+      H5Tclose(t);
+      H5Aclose(a);
+      return value;
+    }
+
+    std::string layout_problem(const std::string &path)
+    {
+      H5E_auto2_t handler;
+      void       *data;
+      H5Eget_auto2(H5E_DEFAULT, &handler, &data);
+      H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); // no HDF5-DIAG stack on the terminal
+      std::string problem;
+      if (H5Fis_hdf5(path.c_str()) <= 0)
+        problem = "it is not an HDF5 file";
+      else
+        {
+          const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+          auto attribute_ok = [](const hid_t object, const std::string &name, const bool string) {
+            if (H5Aexists(object, name.c_str()) <= 0)
+              return false;
+            const hid_t a = H5Aopen(object, name.c_str(), H5P_DEFAULT), t = H5Aget_type(a);
+            const bool  ok = (H5Tget_class(t) == H5T_STRING) == string;
+            H5Tclose(t);
+            H5Aclose(a);
+            return ok;
+          };
+          if (file < 0)
+            problem = "HDF5 cannot open it";
+          else if (!attribute_ok(file, "format", true))
+            problem = "it has no 'format' attribute";
+          else if (const auto f = string_attribute(file, "format"); f != format_name)
+            problem = "its format is '" + f + "', not '" + format_name + "'";
+          else
+            {
+              for (const char *a : {"time", "step", "density"})
+                if (problem.empty() && !attribute_ok(file, a, false))
+                  problem = std::string("it has no attribute '") + a + "'";
+              if (problem.empty() && !attribute_ok(file, "parameters", true))
+                problem = "it has no attribute 'parameters'";
+              if (problem.empty() && H5Lexists(file, "domain", H5P_DEFAULT) <= 0)
+                problem = "it has no dataset 'domain'";
+              const std::vector<std::pair<const char *, std::vector<const char *>>> groups = {
+                {"bodies", {"x", "y", "vx", "vy", "omega", "theta", "radius", "area", "soft"}},
+                {"contacts", {"i", "j", "x", "y", "fx", "fy", "normal_force", "overlap"}},
+                {"history", {"first", "second", "xi"}}};
+              for (const auto &g : groups)
+                {
+                  if (!problem.empty())
+                    break;
+                  if (H5Lexists(file, g.first, H5P_DEFAULT) <= 0)
+                    {
+                      problem = std::string("it has no group '") + g.first + "'";
+                      break;
+                    }
+                  const hid_t group = H5Gopen2(file, g.first, H5P_DEFAULT);
+                  for (const char *d : g.second)
+                    if (problem.empty() && (H5Lexists(group, d, H5P_DEFAULT) <= 0 ||
+                                            !attribute_ok(group, std::string(d) + "_size", false)))
+                      problem = std::string("it has no dataset '") + g.first + "/" + d + "' with its size";
+                  H5Gclose(group);
+                }
+            }
+          if (file >= 0)
+            H5Fclose(file);
+        }
+      H5Eset_auto2(H5E_DEFAULT, handler, data);
+      return problem;
     }
   } // namespace
 
@@ -116,6 +215,8 @@ namespace softpack
   {
     if (!std::filesystem::exists(path))
       throw InputError("the snapshot '" + path + "' does not exist");
+    if (const auto problem = layout_problem(path); !problem.empty())
+      throw InputError("'" + path + "' is not a softpack snapshot: " + problem);
     Snapshot s;
     try
       {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace softpack
 {
@@ -9,6 +10,10 @@ namespace softpack
 
   /** `softpack export SNAPSHOT.h5 DIR`: the network as particles.csv and contacts.csv. */
   int export_command(const std::string &snapshot, const std::string &directory);
+
+  /** `softpack analyse SNAPSHOT.h5 | --particles P.csv --contacts C.csv [...]`: the cell
+   * analysis of SPEC §4–5; @p args are the arguments after `analyse`. */
+  int analyse_command(const std::vector<std::string> &args);
 
   /** `softpack --validate FILE.prm`. */
   int validate_command(const std::string &prm_file);

@@ -1,0 +1,281 @@
+#include <softpack/analysis/cell_network.h>
+#include <softpack/analysis/cell_stress.h>
+#include <softpack/analysis/quadrons.h>
+#include <softpack/app/commands.h>
+#include <softpack/base/input_error.h>
+#include <softpack/io/json_writer.h>
+#include <softpack/io/network_csv_reader.h>
+#include <softpack/io/snapshot.h>
+#include <softpack/statistics/cell_order_distribution.h>
+#include <softpack/statistics/gamma_fit.h>
+#include <softpack/statistics/weibull_fit.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace softpack
+{
+  namespace
+  {
+    const char *analyse_usage =
+      "usage: softpack analyse SNAPSHOT.h5 [options]\n"
+      "       softpack analyse --particles P.csv --contacts C.csv [--periodic LX,LY [--origin X0,Y0]]\n"
+      "                        [--box XMIN,XMAX,YMIN,YMAX] [options]\n"
+      "options: -o DIR (default: beside the input), --force-threshold T (× mean normal force, default 0)";
+
+    std::vector<double> numbers(const std::string &option, const std::string &text, const std::size_t n)
+    {
+      std::vector<double> v;
+      std::stringstream   s(text);
+      std::string         f;
+      while (std::getline(s, f, ','))
+        {
+          char        *end = nullptr;
+          const double x   = std::strtod(f.c_str(), &end);
+          if (f.empty() || *end != '\0' || !std::isfinite(x))
+            throw InputError(option + " expects " + std::to_string(n) + " comma-separated numbers, not '" + text + "'");
+          v.push_back(x);
+        }
+      if (v.size() != n)
+        throw InputError(option + " expects " + std::to_string(n) + " comma-separated numbers, not '" + text + "'");
+      return v;
+    }
+
+    std::string json_interval(const double lo, const double hi)
+    {
+      auto num = [](const double x) {
+        if (!std::isfinite(x))
+          return std::string("null");
+        char b[32];
+        std::snprintf(b, sizeof b, "%.10g", x);
+        return std::string(b);
+      };
+      return "[" + num(lo) + ", " + num(hi) + "]";
+    }
+
+    std::string json_distribution(const std::map<unsigned int, double> &p)
+    {
+      std::string s = "{";
+      for (const auto &e : p)
+        {
+          char b[64];
+          std::snprintf(b, sizeof b, "%s\"%u\": %.10g", s.size() > 1 ? ", " : "", e.first, e.second);
+          s += b;
+        }
+      return s + "}";
+    }
+
+    /** A snapshot's indices are checked here: the analysis trusts them. */
+    void check_indices(const ContactNetwork &net, const std::string &source)
+    {
+      const int n = net.bodies.size();
+      for (std::size_t k = 0; k < net.contacts.size(); ++k)
+        {
+          const auto &c = net.contacts[k];
+          if (c.i < 0 || c.i >= n || c.j < -4 || c.j >= n || c.i == c.j)
+            throw InputError("'" + source + "': contact " + std::to_string(k) + " joins " + std::to_string(c.i) +
+                             " and " + std::to_string(c.j) + ", not two of its " + std::to_string(n) +
+                             " bodies or a body and a wall (-1..-4)");
+        }
+    }
+  } // namespace
+
+  int analyse_command(const std::vector<std::string> &args)
+  {
+    std::string snapshot, particles, contacts, out_dir;
+    CellNetworkOptions    options;
+    std::optional<Domain> box;
+    bool                  origin_given = false;
+    std::vector<double>   origin{0, 0};
+    for (std::size_t a = 0; a < args.size(); ++a)
+      {
+        const std::string &arg = args[a];
+        auto value = [&]() -> std::string {
+          if (a + 1 >= args.size())
+            throw InputError("option " + arg + " needs a value\n" + analyse_usage);
+          return args[++a];
+        };
+        if (arg == "-o")
+          out_dir = value();
+        else if (arg == "--particles")
+          particles = value();
+        else if (arg == "--contacts")
+          contacts = value();
+        else if (arg == "--periodic")
+          {
+            const auto v = numbers(arg, value(), 2);
+            if (!(v[0] > 0 && v[1] > 0))
+              throw InputError("--periodic: LX and LY must be positive");
+            options.periodic.enabled = true;
+            options.periodic.lx      = v[0];
+            options.periodic.ly      = v[1];
+          }
+        else if (arg == "--origin")
+          {
+            origin       = numbers(arg, value(), 2);
+            origin_given = true;
+          }
+        else if (arg == "--box")
+          {
+            const auto v = numbers(arg, value(), 4);
+            if (!(v[1] > v[0] && v[3] > v[2]))
+              throw InputError("--box: XMIN,XMAX,YMIN,YMAX must have XMAX > XMIN and YMAX > YMIN");
+            box = Domain{v[0], v[1], v[2], v[3]};
+          }
+        else if (arg == "--force-threshold")
+          {
+            options.relative_force_threshold = numbers(arg, value(), 1)[0];
+            if (options.relative_force_threshold < 0)
+              throw InputError("--force-threshold must not be negative");
+          }
+        else if (!arg.empty() && arg[0] == '-')
+          throw InputError("unknown option '" + arg + "'\n" + analyse_usage);
+        else if (snapshot.empty())
+          snapshot = arg;
+        else
+          throw InputError("more than one snapshot given ('" + snapshot + "', '" + arg + "')\n" + analyse_usage);
+      }
+    if (origin_given && !options.periodic.enabled)
+      throw InputError("--origin needs --periodic");
+    options.periodic.x0 = origin[0];
+    options.periodic.y0 = origin[1];
+    const bool csv = !particles.empty() || !contacts.empty();
+    if (csv && (particles.empty() || contacts.empty()))
+      throw InputError("a CSV network needs both --particles and --contacts\n" + std::string(analyse_usage));
+    if (csv == !snapshot.empty())
+      throw InputError("give either a snapshot or --particles and --contacts\n" + std::string(analyse_usage));
+    if (!csv && (options.periodic.enabled || box))
+      throw InputError("--periodic and --box are for CSV input; a snapshot has its own walls");
+
+    const ContactNetwork net =
+      csv ? read_network_csv(particles, contacts, options.periodic, box) : read_snapshot(snapshot).network;
+    check_indices(net, csv ? contacts : snapshot);
+    if (out_dir.empty())
+      {
+        out_dir = std::filesystem::path(csv ? particles : snapshot).parent_path().string();
+        if (out_dir.empty())
+          out_dir = ".";
+      }
+    std::filesystem::create_directories(out_dir);
+
+    const CellNetwork  cn = build_cell_network(net, options);
+    const QuadronSet   qs = compute_quadrons(cn);
+    const CellStresses st = compute_cell_stresses(net, cn, qs);
+    const auto        &pm = cn.metrics;
+
+    std::vector<unsigned int> orders;
+    double                    order_sum = 0, cell_area = 0;
+    for (const auto &c : cn.cells)
+      {
+        orders.push_back(c.order);
+        order_sum += c.order;
+        cell_area += c.area;
+      }
+    const std::size_t n_cells = cn.cells.size();
+    const double      n_bar   = n_cells ? order_sum / n_cells : NAN;
+    double            solid   = 0;
+    for (const auto &b : net.bodies)
+      solid += b.area;
+    const double area_ratio = n_cells ? (cell_area / n_cells) / (solid / net.bodies.size()) : NAN;
+    const auto   cod        = cell_order_distribution(orders);
+    MaxEntropyDistribution me;
+    if (n_cells)
+      me = max_entropy_distribution(n_bar, cod.rbegin()->first);
+
+    double mean_aq = qs.quadrons.empty() ? NAN : qs.total_area / qs.quadrons.size();
+    std::vector<double> u, h_hat;
+    for (const auto &q : qs.quadrons)
+      u.push_back(q.area / mean_aq);
+    for (const auto &c : st.cells)
+      h_hat.push_back(c.h_hat);
+    const GammaFit   gamma   = fit_gamma_unit_mean(u);
+    const WeibullFit weibull = fit_weibull(h_hat);
+    const double     euler   = pm.z - 2 * n_bar / (n_bar - 2);
+
+    JsonObject json;
+    json.add("n_cells", n_cells);
+    json.add("mean_cell_order", n_bar);
+    json.add("z", pm.z);
+    json.add("euler_residual", euler);
+    json.add("eta", pm.eta);
+    json.add("phi", pm.phi);
+    json.add("phi_prime", pm.phi_prime);
+    json.add("mean_cell_area_over_mean_particle_area", area_ratio);
+    json.add("gamma_alpha", gamma.alpha);
+    json.add_raw("gamma_alpha_ci", json_interval(gamma.alpha_low, gamma.alpha_high));
+    json.add("weibull_m", weibull.m);
+    json.add_raw("weibull_m_ci", json_interval(weibull.m_low, weibull.m_high));
+    json.add("weibull_v", weibull.v);
+    json.add_raw("weibull_v_ci", json_interval(weibull.v_low, weibull.v_high));
+    json.add("coaxiality_S", st.coaxiality);
+    json.add_raw("cell_order_distribution", json_distribution(cod));
+    json.add_raw("max_entropy_distribution", json_distribution(me.p));
+    json.add("max_entropy_lambda2", me.lambda2);
+    json.add("n_particles", net.bodies.size());
+    json.add("n_rattlers", pm.n_rattlers);
+    json.add("n_pruned", cn.n_pruned);
+    json.add("n_faces", cn.faces.size());
+    json.add("n_quadrons", qs.quadrons.size());
+    json.add("n_inverted_quadrons", qs.n_inverted);
+    json.add("euler_characteristic_defect", cn.euler_characteristic_defect());
+    json.add("mean_h", st.mean_h);
+    json.add("relative_force_threshold", options.relative_force_threshold);
+    json.add("periodic", options.periodic.enabled);
+    json.write_atomically(out_dir + "/analysis.json");
+
+    {
+      std::ofstream f(out_dir + "/cells.csv");
+      f << std::setprecision(10)
+        << "cell,order,area,x,y,sigma_xx,sigma_yy,sigma_xy,h,h_hat,theta_c,theta_sigma\n";
+      for (std::size_t c = 0; c < n_cells; ++c)
+        {
+          const auto &g = cn.cells[c];
+          const auto &s = st.cells[c];
+          f << c << ',' << g.order << ',' << g.area << ',' << g.centroid[0] << ',' << g.centroid[1] << ','
+            << s.stress[0] << ',' << s.stress[1] << ',' << s.stress[2] << ',' << s.h << ',' << s.h_hat << ','
+            << s.theta_c << ',' << s.theta_sigma << '\n';
+        }
+      std::ofstream q(out_dir + "/quadrons.csv");
+      q << std::setprecision(10) << "particle,cell,area,u,Rx,Ry,rx,ry\n";
+      for (std::size_t k = 0; k < qs.quadrons.size(); ++k)
+        {
+          const auto &x = qs.quadrons[k];
+          q << x.particle << ',' << x.cell << ',' << x.area << ',' << u[k] << ',' << x.R[0] << ',' << x.R[1]
+            << ',' << x.r[0] << ',' << x.r[1] << '\n';
+        }
+      const unsigned int n_bins = 12;
+      const auto         joint  = orientation_joint_pdf(st, n_bins);
+      std::ofstream      o(out_dir + "/orientation_joint_pdf.csv");
+      o << std::setprecision(10) << "theta_c,theta_sigma,normalised_pdf\n";
+      for (unsigned a = 0; a < n_bins; ++a)
+        for (unsigned b = 0; b < n_bins; ++b)
+          o << (a + 0.5) * M_PI / n_bins << ',' << (b + 0.5) * M_PI / n_bins << ',' << joint[a * n_bins + b] << '\n';
+      if (!f || !q || !o)
+        throw InputError("cannot write into '" + out_dir + "'");
+    }
+
+    std::printf("cell analysis of %s (%zu particles, %zu contacts%s)\n",
+                csv ? (particles + " + " + contacts).c_str() : snapshot.c_str(), net.bodies.size(),
+                net.contacts.size(), options.periodic.enabled ? ", periodic" : "");
+    std::printf("  %-34s %zu (of %zu faces; %u rattlers, %u pruned)\n", "cells", n_cells, cn.faces.size(),
+                pm.n_rattlers, cn.n_pruned);
+    std::printf("  %-34s %.4f\n", "mean cell order n", n_bar);
+    std::printf("  %-34s %.4f\n", "z (rattler-free)", pm.z);
+    std::printf("  %-34s %.4f\n", "Euler residual z - 2n/(n-2)", euler);
+    std::printf("  %-34s %.4f\n", "eta", pm.eta);
+    std::printf("  %-34s %.4f  (phi %.4f)\n", "phi'", pm.phi_prime, pm.phi);
+    std::printf("  %-34s %.4f\n", "mean cell / mean particle area", area_ratio);
+    std::printf("  %-34s %.4f  [%.4f, %.4f]\n", "Gamma alpha (quadrons)", gamma.alpha, gamma.alpha_low,
+                gamma.alpha_high);
+    std::printf("  %-34s %.4f  [%.4f, %.4f]\n", "Weibull m (h-hat)", weibull.m, weibull.m_low, weibull.m_high);
+    std::printf("  %-34s %.4f  [%.4f, %.4f]\n", "Weibull v (h-hat)", weibull.v, weibull.v_low, weibull.v_high);
+    std::printf("  %-34s %.4f\n", "co-axiality S", st.coaxiality);
+    std::printf("wrote %s/analysis.json, cells.csv, quadrons.csv, orientation_joint_pdf.csv\n", out_dir.c_str());
+    return 0;
+  }
+} // namespace softpack

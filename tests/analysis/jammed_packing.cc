@@ -1,0 +1,168 @@
+// Invariants of the cell analysis on a real jammed packing (300 hard discs, μ = 0.1, the
+// default protocol), the same results from the snapshot and from its CSV export, and bad input
+// handed to `softpack analyse`: a clear message and a non-zero exit.
+#include <softpack/analysis/cell_network.h>
+#include <softpack/analysis/cell_stress.h>
+#include <softpack/analysis/quadrons.h>
+#include <softpack/app/commands.h>
+#include <softpack/io/network_csv.h>
+#include <softpack/io/snapshot.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+using namespace softpack;
+
+namespace
+{
+  int n_failed = 0;
+
+  void check(const std::string &what, const double value, const double lo, const double hi)
+  {
+    const bool ok = value >= lo && value <= hi;
+    n_failed += !ok;
+    std::printf("%-52s %12.6f  %s\n", what.c_str(), value, ok ? "ok" : "FAILED");
+  }
+
+  /** Runs the softpack executable; returns its exit status, output into @p text. */
+  int run_softpack(const std::string &args, std::string &text)
+  {
+    FILE *pipe = popen((std::string(SOFTPACK_BINARY) + " " + args + " 2>&1").c_str(), "r");
+    std::array<char, 4096> buffer{};
+    text.clear();
+    while (fgets(buffer.data(), buffer.size(), pipe))
+      text += buffer.data();
+    const int status = pclose(pipe);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+
+  std::string contents(const std::string &file)
+  {
+    std::ifstream     in(file);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+
+  void bad_input(const std::string &what, const std::string &args)
+  {
+    std::string text;
+    const int   code = run_softpack("analyse " + args + " -o bad_output", text);
+    const bool  ok   = code != 0 && text.find("softpack: error:") == 0 && !std::filesystem::exists("bad_output");
+    n_failed += !ok;
+    std::printf("# %s\n%sexit status: %s  %s\n", what.c_str(), text.c_str(), code != 0 ? "non-zero" : "ZERO",
+                ok ? "ok" : "FAILED");
+  }
+} // namespace
+
+int main()
+{
+  std::ofstream("packing.prm") << "include " << SOURCE_DIR << "/../../prm/isotropic_compression.prm\n"
+                               << "set Output directory = packing\n"
+                               << "subsection Particles\n set Number of particles = 300\nend\n"
+                               << "subsection Output\n set Testing = true\nend\n";
+  std::string log;
+  if (run_softpack("run packing.prm", log) != 0)
+    {
+      std::printf("the compression failed:\n%s", log.c_str());
+      return 1;
+    }
+
+  const Snapshot s  = read_snapshot("packing/final.h5");
+  const auto    &net = s.network;
+  const auto     cn  = build_cell_network(net);
+  const auto     qs  = compute_quadrons(cn);
+  const auto     st  = compute_cell_stresses(net, cn, qs);
+  std::printf("# 300 hard discs, mu = 0.1, jammed at 1 MPa\n");
+
+  // Every edge borders two faces, or one face on both sides that is then not a cell.
+  unsigned two_cells = 0, cell_and_outside = 0, outside_only = 0, bad = 0;
+  for (const auto &sides : cn.edge_faces)
+    {
+      if (sides[0] < 0 || sides[1] < 0)
+        {
+          ++bad;
+          continue;
+        }
+      const bool c0 = cn.faces[sides[0]].cell >= 0, c1 = cn.faces[sides[1]].cell >= 0;
+      if (sides[0] == sides[1] && c0)
+        ++bad;
+      two_cells += c0 && c1;
+      cell_and_outside += c0 != c1;
+      outside_only += !c0 && !c1;
+    }
+  std::printf("edges: %u between two cells, %u between a cell and the outside, %u outside only\n", two_cells,
+              cell_and_outside, outside_only);
+  check("edges without two proper sides", bad, 0, 0);
+  // Exact identities of a planar embedding and of the tiling (round-off: ~1e-12 on ~900 terms).
+  check("V - E + F - 1 - components", cn.euler_characteristic_defect(), 0, 0);
+  check("sum A_q / region area - 1 (x 1e9)", 1e9 * (qs.total_area / cn.region_area() - 1), -1, 1);
+  check("inverted quadrons", qs.n_inverted, 0, 0);
+  // Euler z = 2n/(n − 2) holds in the bulk; the cells lost along the walls shift it by
+  // O(N^{-1/2}). Measured |residual| √N: 1.28 here, 1.24 and 0.71 at N = 5000 (μ = 0.01, 10);
+  // 3 leaves room for other seeds.
+  double order = 0;
+  for (const auto &c : cn.cells)
+    order += c.order;
+  const double n_bar = order / cn.cells.size();
+  check("|z - 2n/(n-2)| sqrt(N)", std::abs(cn.metrics.z - 2 * n_bar / (n_bar - 2)) * std::sqrt(300.0), 0, 3);
+  // The A_g-weighted mean particle stress against the box's Love–Weber stress. Only particles
+  // with every corner in a cell count: one on the boundary has all its contacts but only part
+  // of its area (with them the ratio is 1.20). Measured: 1.0002; the band allows for the wall
+  // layer the interior leaves out and for other seeds (a few per cent at N = 300).
+  std::vector<char> boundary(net.bodies.size(), 0);
+  for (const auto &f : cn.faces)
+    if (f.cell < 0)
+      for (const auto g : f.particles)
+        boundary[g] = 1;
+  double p_interior = 0, a_interior = 0;
+  for (std::size_t g = 0; g < net.bodies.size(); ++g)
+    if (!boundary[g] && qs.particle_area[g] > 0)
+      {
+        p_interior += 0.5 * qs.particle_area[g] * (st.particle_stress[g][0] + st.particle_stress[g][1]);
+        a_interior += qs.particle_area[g];
+      }
+  const double p_box = 0.5 * (cn.metrics.stress[0] + cn.metrics.stress[1]);
+  check("interior particle pressure / Love-Weber pressure", p_interior / a_interior / p_box, 0.97, 1.03);
+
+  // The same analysis from the snapshot and from its CSV export (with the snapshot's box: the
+  // CSV alone would take the box from the wall contact points, δ/2 inside the walls).
+  write_network_csv(net, "csv");
+  char box[200];
+  std::snprintf(box, sizeof box, "%.17g,%.17g,%.17g,%.17g", s.domain.x_min, s.domain.x_max, s.domain.y_min,
+                s.domain.y_max);
+  std::string t1, t2;
+  const int   r1 = run_softpack("analyse packing/final.h5 -o from_snapshot", t1);
+  const int   r2 = run_softpack(std::string("analyse --particles csv/particles.csv --contacts csv/contacts.csv --box ") + box +
+                              " -o from_csv",
+                            t2);
+  check("exit status of both analyses", r1 + r2, 0, 0);
+  for (const char *f : {"analysis.json", "cells.csv", "quadrons.csv"})
+    check(std::string("identical ") + f + " from snapshot and CSV",
+          contents(std::string("from_snapshot/") + f) == contents(std::string("from_csv/") + f), 1, 1);
+
+  // Bad input.
+  std::ofstream("particles.csv") << "id,x,y,area,soft\n0,0,0,3.14,0\n1,2,0,3.14,0\n2,1,1.7,3.14,0\n";
+  std::ofstream("contacts_no_fy.csv") << "i,j,x,y,fx\n0,1,1,0,1\n";
+  std::ofstream("contacts_unknown.csv") << "i,j,x,y,fx,fy\n0,1,1,0,1,0\n1,7,1.5,0.8,-1,1\n";
+  std::ofstream("contacts.csv") << "i,j,x,y,fx,fy\n0,1,1,0,1,0\n";
+  std::ofstream("particles_nan.csv") << "id,x,y,area,soft\n0,0,0,3.14,0\n1,nan,0,3.14,0\n";
+  std::ofstream("text.h5") << "not HDF5\n";
+  std::filesystem::copy_file(std::string(SOURCE_DIR) + "/data/not_a_snapshot.h5", "not_a_snapshot.h5",
+                             std::filesystem::copy_options::overwrite_existing);
+  bad_input("contacts.csv without the column fy", "--particles particles.csv --contacts contacts_no_fy.csv");
+  bad_input("a NaN coordinate", "--particles particles_nan.csv --contacts contacts.csv");
+  bad_input("a contact naming particle 7 of 3", "--particles particles.csv --contacts contacts_unknown.csv");
+  bad_input("an HDF5 file that is not a snapshot", "not_a_snapshot.h5");
+  bad_input("a text file named .h5", "text.h5");
+  bad_input("--origin without --periodic", "--particles particles.csv --contacts contacts.csv --origin 0,0");
+
+  std::printf("%s\n", n_failed ? "SOME CHECKS FAILED" : "all checks passed");
+  return n_failed ? 1 : 0;
+}
