@@ -98,8 +98,9 @@ namespace softpack
     const std::size_t n_cells = s.cells.size();
     s.mean_h     = n_cells ? h_sum / n_cells : 0;
     s.coaxiality = n_cells ? coaxial_sum / n_cells : 0;
+    // h̄ at round-off level (a lattice under isotropic load) makes ĥ = h/h̄ noise: leave it 0.
     for (auto &cell : s.cells)
-      cell.h_hat = s.mean_h > 0 ? cell.h / s.mean_h : 0;
+      cell.h_hat = s.mean_h > 1e-12 ? cell.h / s.mean_h : 0;
     return s;
   }
 

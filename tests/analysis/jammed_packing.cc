@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
@@ -48,6 +49,15 @@ namespace
     std::stringstream s;
     s << in.rdbuf();
     return s.str();
+  }
+
+  double json_value(const std::string &file, const std::string &key)
+  {
+    std::smatch       m;
+    const std::string text = contents(file);
+    if (!std::regex_search(text, m, std::regex("\"" + key + "\": ([-+0-9.eE]+|null)")))
+      return -999;
+    return m[1] == "null" ? NAN : std::stod(m[1]);
   }
 
   void bad_input(const std::string &what, const std::string &args)
@@ -146,6 +156,56 @@ int main()
   for (const char *f : {"analysis.json", "cells.csv", "quadrons.csv"})
     check(std::string("identical ") + f + " from snapshot and CSV",
           contents(std::string("from_snapshot/") + f) == contents(std::string("from_csv/") + f), 1, 1);
+
+  // A triangular lattice on a torus, as another code would write it: positions and contact
+  // points wrapped into a box with origin (−3, 5). Every face is a cell (2N), z = 6, n = 3,
+  // Euler's relation holds exactly and φ = π/(2√3).
+  {
+    const int    nx = 8, ny = 8;
+    const double d = 2, s3 = std::sqrt(3.0), lx = nx * d, ly = ny * d * s3 / 2, x0 = -3, y0 = 5;
+    auto wrap = [](const double v, const double l) { return v - l * std::floor(v / l); };
+    std::vector<std::array<double, 2>> x;
+    std::ofstream p("lattice_particles.csv"), c("lattice_contacts.csv");
+    p.precision(17);
+    c.precision(17);
+    p << "id,x,y,area,soft\n";
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        {
+          x.push_back({{wrap(d * (i + 0.5 * (j % 2)), lx) + x0, wrap(d * s3 / 2 * j, ly) + y0}});
+          p << 10 + x.size() << ',' << x.back()[0] << ',' << x.back()[1] << ',' << M_PI << ",0\n";
+        }
+    c << "i,j,x,y,fx,fy\n";
+    for (std::size_t a = 0; a < x.size(); ++a)
+      for (std::size_t b = a + 1; b < x.size(); ++b)
+        {
+          double dx = x[b][0] - x[a][0], dy = x[b][1] - x[a][1];
+          dx -= lx * std::round(dx / lx);
+          dy -= ly * std::round(dy / ly);
+          const double r = std::hypot(dx, dy);
+          if (r < 1.01 * d)
+            c << 11 + a << ',' << 11 + b << ',' << wrap(x[a][0] + dx / 2 - x0, lx) + x0 << ','
+              << wrap(x[a][1] + dy / 2 - y0, ly) + y0 << ',' << dx / r << ',' << dy / r << '\n';
+        }
+  }
+  {
+    std::string text;
+    char        args[300];
+    std::snprintf(args, sizeof args,
+                  "analyse --particles lattice_particles.csv --contacts lattice_contacts.csv --periodic %.17g,%.17g "
+                  "--origin -3,5 -o torus",
+                  16.0, 8 * std::sqrt(3.0));
+    check("exit status on the torus", run_softpack(args, text), 0, 0);
+    std::printf("# triangular lattice, 64 discs on a torus, from CSV\n");
+    check("  n_cells / 2N", json_value("torus/analysis.json", "n_cells") / 128, 1, 1);
+    check("  mean_cell_order", json_value("torus/analysis.json", "mean_cell_order"), 3, 3);
+    check("  z", json_value("torus/analysis.json", "z"), 6, 6);
+    check("  euler_residual", json_value("torus/analysis.json", "euler_residual"), 0, 0);
+    check("  euler_characteristic_defect", json_value("torus/analysis.json", "euler_characteristic_defect"), 0, 0);
+    // JSON holds 10 digits: 1e-9 is its rounding.
+    check("  phi - pi/(2 sqrt 3) (x 1e6)",
+          1e6 * (json_value("torus/analysis.json", "phi") - M_PI / (2 * std::sqrt(3.0))), -1e-3, 1e-3);
+  }
 
   // Bad input.
   std::ofstream("particles.csv") << "id,x,y,area,soft\n0,0,0,3.14,0\n1,2,0,3.14,0\n2,1,1.7,3.14,0\n";
