@@ -34,6 +34,7 @@ namespace softpack
             qs.particle_area[g] += q.area;
             qs.cell_weight[c] += q.area;
             qs.total_area += q.area;
+            qs.total_signed_area += q.signed_area;
             qs.quadrons.push_back(q);
           }
       }

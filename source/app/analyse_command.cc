@@ -223,6 +223,10 @@ namespace softpack
     json.add("n_quadrons", qs.quadrons.size());
     json.add("n_inverted_quadrons", qs.n_inverted);
     json.add("euler_characteristic_defect", cn.euler_characteristic_defect());
+    unsigned int n_bridges = 0; // edges with one face on both sides (not dangling: those are pruned)
+    for (const auto &sides : cn.edge_faces)
+      n_bridges += sides[0] == sides[1];
+    json.add("n_bridges", n_bridges);
     json.add("mean_h", st.mean_h);
     json.add("relative_force_threshold", options.relative_force_threshold);
     json.add("periodic", options.periodic.enabled);

@@ -135,6 +135,7 @@ int main()
     check("  faces (cells + outer)", cn.faces.size(), 17);
     check("  Euler V - E + F - 1 - components", cn.euler_characteristic_defect(), 0);
     check("  sum A_q / region area", qs.total_area / cn.region_area(), 1);
+    check("  sum signed A_q / region area", qs.total_signed_area / cn.region_area(), 1);
     check("  inverted quadrons", qs.n_inverted, 0);
   }
   // Open triangular patch 6 x 5 with the left column on a wall: 2 (nx−1)(ny−1) cells; the
@@ -221,6 +222,7 @@ int main()
   }
 
   // Max entropy: the solved λ₂ must reproduce n̄ and normalise; n̄ = (3 + C)/2 is uniform (λ₂ = 0).
+  // The root is solved to 50 bits, so the mean is exact to round-off (1e-9 is generous).
   {
     std::printf("# max-entropy cell-order distribution\n");
     for (const double nbar : {3.6, 4.5, 5.5, 7.9})

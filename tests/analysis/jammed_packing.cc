@@ -141,6 +141,26 @@ int main()
   const double p_box = 0.5 * (cn.metrics.stress[0] + cn.metrics.stress[1]);
   check("interior particle pressure / Love-Weber pressure", p_interior / a_interior / p_box, 0.97, 1.03);
 
+  // A threshold of one mean force keeps the strong network only: fewer cells of higher order,
+  // more rattlers, and the same exact identities, except that its large concave cells can fold
+  // a quadron (ρ_c not seeing a side): then the signed areas still tile the region exactly,
+  // and the |R × r|/2 of SPEC exceed it by twice the folded area.
+  {
+    CellNetworkOptions strong;
+    strong.relative_force_threshold = 1;
+    const auto cs = build_cell_network(net, strong);
+    const auto qq = compute_quadrons(cs);
+    std::printf("# strong network (f_n > mean f_n): %zu cells, %u rattlers\n", cs.cells.size(), cs.metrics.n_rattlers);
+    check("  fewer cells than the full network", cs.cells.size() < cn.cells.size(), 1, 1);
+    check("  V - E + F - 1 - components", cs.euler_characteristic_defect(), 0, 0);
+    unsigned bad_sides = 0;
+    for (const auto &sides : cs.edge_faces)
+      bad_sides += sides[0] < 0 || sides[1] < 0 || (sides[0] == sides[1] && cs.faces[sides[0]].cell >= 0);
+    check("  edges without two proper sides", bad_sides, 0, 0);
+    check("  sum signed A_q / region area - 1 (x 1e9)", 1e9 * (qq.total_signed_area / cs.region_area() - 1), -1, 1);
+    std::printf("  folded quadrons: %u of %zu\n", qq.n_inverted, qq.quadrons.size());
+  }
+
   // The same analysis from the snapshot and from its CSV export (with the snapshot's box: the
   // CSV alone would take the box from the wall contact points, δ/2 inside the walls).
   write_network_csv(net, "csv");

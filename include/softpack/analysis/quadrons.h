@@ -24,7 +24,8 @@ namespace softpack
     std::vector<Quadron> quadrons;
     std::vector<double>  particle_area; // A_g per body: the sum of its quadrons (0 if none)
     std::vector<double>  cell_weight;   // per cell: Σ of its quadrons' areas
-    double       total_area  = 0;
+    double       total_area  = 0;        // Σ A_q
+    double       total_signed_area = 0; // Σ (r × R)/2: the region's area exactly, folded quadrons or not
     unsigned int n_inverted  = 0;
   };
 
