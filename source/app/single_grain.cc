@@ -47,17 +47,28 @@ namespace softpack
     const double alpha     = 2 * sg.relaxation_damping * omega_low;
 
     Domain box{-R, R, -R, R};
+
+    // The last equilibrium reached, written out when the run has to stop.
+    std::vector<double> good_x = grain.x, good_y = grain.y;
+    auto abort_run = [&](const std::string &why) {
+      CsvWriter nodes(dir + "/last_good_nodes.csv", {"x", "y"});
+      for (std::size_t i = 0; i < good_x.size(); ++i)
+        nodes.row({good_x[i], good_y[i]});
+      throw RunAborted(why + "; the last equilibrium state is in " + dir + "/last_good_nodes.csv");
+    };
     const std::size_t n = grain.n_nodes();
     std::vector<double> fx, fy;
     std::array<double, 4> wall_force{};
+    double                penalty_energy = 0;
     auto forces = [&]() {
       std::size_t  body;
       const double min_j = grain.internal_forces(fx, fy, body);
       if (!(min_j > 0))
-        throw RunAborted("soft body " + std::to_string(body) + " has an inverted element (J = " +
+        abort_run("soft body " + std::to_string(body) + " has an inverted element (J = " +
                          std::to_string(min_j) + " <= 0): lower Single grain/Final pressure over E, "
                          "refine the template, or reduce Soft bodies/Safety factor");
-      wall_force = {0, 0, 0, 0};
+      wall_force     = {0, 0, 0, 0};
+      penalty_energy = 0;
       const unsigned int m = faces.nodes_per_face;
       for (unsigned int f = 0; f < faces.n_faces; ++f)
         for (unsigned int q = 0; q < faces.n_points; ++q)
@@ -80,6 +91,7 @@ namespace softpack
                 {
                   const double f_line = k_wall * d[w] * ds;
                   wall_force[w] += f_line;
+                  penalty_energy += 0.5 * f_line * d[w];
                   for (unsigned int a = 0; a < m; ++a)
                     {
                       const unsigned int i = faces.nodes[f * m + a];
@@ -130,7 +142,7 @@ namespace softpack
         const double s = std::pow(1 - increment, 1.0 / ramp_steps);
         bool         settled = false;
         unsigned long step = 0;
-        double        ke = 0, p_check = -1;
+        double        ke = 0, p_check = -1, last_energy = -1;
         for (; step < max_steps_per_load && !settled; ++step)
           {
             const double scale = step < ramp_steps ? s : 1.0;
@@ -150,6 +162,26 @@ namespace softpack
                 grain.vy[i] += 0.5 * dt * fy[i] / grain.mass[i];
                 ke += 0.5 * grain.mass[i] * (grain.vx[i] * grain.vx[i] + grain.vy[i] * grain.vy[i]);
               }
+            // With the walls held and damping on, the mechanical energy can only fall; if it
+            // grows between two checks (or is not finite) the integration is unstable. An
+            // unstable mode grows by orders of magnitude within a few checks, while Verlet's
+            // bounded energy error is a fraction (ω Δt)²/8 of the kinetic energy, itself far
+            // below 1e-4 of the energy stored at rest: 1e-4 separates the two.
+            if (step >= ramp_steps && step % 500 == 0)
+              {
+                const double energy = ke + grain.strain_energy() + penalty_energy;
+                if (!std::isfinite(energy) || (last_energy > 0 && energy > last_energy * (1 + 1e-4)))
+                  {
+                    char why[400];
+                    std::snprintf(why, sizeof why,
+                                  "load step %u, step %lu: the energy grew with the walls held, from %.4g to "
+                                  "%.4g J/m: the time step is unstable (Soft bodies/Safety factor = %g, "
+                                  "dt = %.3g s; stable below 1)",
+                                  level, step, last_energy, energy, p.soft_bodies.safety_factor, dt);
+                    abort_run(why);
+                  }
+                last_energy = energy;
+              }
             // At rest: kinetic energy a tiny fraction of the work P·A, and P steady over 500 steps.
             if (step >= ramp_steps && step % 500 == 0)
               {
@@ -161,11 +193,12 @@ namespace softpack
           }
         total_steps += step;
         if (!settled)
-          throw RunAborted("load step " + std::to_string(level) + " did not come to rest in Maximum number of steps = " +
+          abort_run("load step " + std::to_string(level) + " did not come to rest in Maximum number of steps = " +
                            std::to_string(max_steps_per_load) + " (kinetic energy " + std::to_string(ke) + " J/m)");
         strain = 1 - box.width() / (2 * R);
         const double a = grain.area(0), pn = pressure();
         curve.row({pn / E, a / box.area(), a / area0});
+        good_x = grain.x, good_y = grain.y;
         // Next increment from the secant stiffness, within [1e-4, 0.02].
         if (pn > last_p)
           increment = std::clamp(std::min(dp, p_final - pn + 1e-6 * dp) * (strain - last_strain) / (pn - last_p), 1e-4, 0.02);

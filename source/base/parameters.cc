@@ -138,9 +138,10 @@ namespace softpack
     prm.declare_entry("Element degree", "2", Integer(1, 4),
                       "Degree of the FE_Q elements and of the mapping of the curved boundary "
                       "(2: 89 nodes at 1 refinement, 337 at 2).");
-    prm.declare_entry("Safety factor", "0.5", Double(0, 1),
-                      "Soft-body time step over 2/ω_max (ω_max by power iteration on the template, "
-                      "wall penalty included), in (0, 1].");
+    prm.declare_entry("Safety factor", "0.5", Double(0, 10),
+                      "Soft-body time step over 2/ω_max (stable below 1; larger values are accepted to "
+                      "show what happens) (ω_max by power iteration on the template, "
+                      "wall penalty included), in (0, 10].");
     prm.declare_entry("Integration", "selective reduced", Selection("selective reduced|full"),
                       "selective reduced: the volumetric energy λ/2 (ln J)² with the reduced Gauss rule "
                       "(no locking at ν → 0.5); full: everything with the full rule (locks, kept to show it).");

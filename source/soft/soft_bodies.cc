@@ -105,6 +105,44 @@ namespace softpack
     return min_j;
   }
 
+  double SoftBodies::strain_energy() const
+  {
+    // W = G/2 (tr C − 2 − 2 ln J) on the full rule + λ/2 (ln J)² on the volumetric rule.
+    const unsigned int n_shape = tpl.nodes_per_cell();
+    const double       G = law.shear_modulus(), lambda = law.lambda();
+    double             w_sum = 0;
+    for (std::size_t b = 0; b < n_bodies(); ++b)
+      {
+        const std::size_t offset = first_node(b);
+        const double      inv_r = 1 / radius[b], r2 = radius[b] * radius[b];
+        for (std::size_t c = 0; c < tpl.n_cells(); ++c)
+          for (const bool volumetric : {false, true})
+            {
+              const auto &rule = volumetric && selective ? tpl.reduced : tpl.full;
+              for (unsigned int q = 0; q < rule.n_points; ++q)
+                {
+                  const std::size_t cq = c * rule.n_points + q;
+                  double F00 = 0, F01 = 0, F10 = 0, F11 = 0;
+                  for (unsigned int a = 0; a < n_shape; ++a)
+                    {
+                      const unsigned int k = offset + tpl.cell_nodes[c * n_shape + a];
+                      F00 += x[k] * rule.grad_x[cq * n_shape + a];
+                      F01 += x[k] * rule.grad_y[cq * n_shape + a];
+                      F10 += y[k] * rule.grad_x[cq * n_shape + a];
+                      F11 += y[k] * rule.grad_y[cq * n_shape + a];
+                    }
+                  F00 *= inv_r, F01 *= inv_r, F10 *= inv_r, F11 *= inv_r;
+                  const double ln_j = std::log(F00 * F11 - F01 * F10);
+                  const double density_w =
+                    volumetric ? 0.5 * lambda * ln_j * ln_j :
+                                 0.5 * G * (F00 * F00 + F01 * F01 + F10 * F10 + F11 * F11 - 2 - 2 * ln_j);
+                  w_sum += density_w * rule.weight[cq] * r2;
+                }
+            }
+      }
+    return w_sum;
+  }
+
   double SoftBodies::area(const std::size_t b) const
   {
     const unsigned int n_shape = tpl.nodes_per_cell();

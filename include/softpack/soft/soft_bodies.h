@@ -35,6 +35,9 @@ namespace softpack
      */
     double internal_forces(std::vector<double> &fx, std::vector<double> &fy, std::size_t &body_of_min_j) const;
 
+    /** The discrete strain energy whose gradient internal_forces() returns. */
+    double strain_energy() const;
+
     /** Deformed area ∫ J dA (full rule) and perimeter of the boundary polygon. */
     double area(std::size_t b) const;
     double perimeter(std::size_t b) const;
