@@ -277,6 +277,7 @@ namespace softpack
     summary.add("kinetic_energy_per_particle", jam.kinetic_energy_per_particle);
     summary.add("kinetic_energy_threshold", jam.kinetic_energy_threshold);
     summary.add("friction_coefficient", law.friction);
+    summary.add("contact_damping_ratio", law.damping_ratio);
     summary.add("time_step", dt);
     summary.add("critical_time_step", step_estimate.critical);
     summary.add("n_threads", parallel::n_threads());

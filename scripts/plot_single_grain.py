@@ -1,0 +1,43 @@
+#!/usr/bin/python3
+"""Single-grain curves: φ(P/E) per run, error against the finest run, and the figure.
+Usage: plot_single_grain.py RUNS_DIR OUT.csv OUT.png"""
+import json, os, sys
+import numpy as np
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+runs_dir, out_csv, out_png = sys.argv[1:4]
+runs = {}
+for tag in sorted(os.listdir(runs_dir)):
+    path = os.path.join(runs_dir, tag, "single_grain.csv")
+    if os.path.isdir(os.path.join(runs_dir, tag)) and os.path.exists(path):
+        runs[tag] = (np.loadtxt(path, delimiter=",", skiprows=1),
+                     json.load(open(os.path.join(runs_dir, tag, "summary.json"))))
+reference = "q2_r3_selective_reduced"
+grid = np.linspace(0.0, 1.0, 101)
+ref_phi = np.interp(grid, runs[reference][0][:, 0], runs[reference][0][:, 1])
+with open(out_csv, "w") as out:
+    out.write("run,n_nodes,wall_seconds,steps,max_phi_error,mean_phi_error,area_ratio_at_end,P_over_E_at_end\n")
+    for tag, (curve, summary) in runs.items():
+        phi = np.interp(grid, curve[:, 0], curve[:, 1])
+        err = np.abs(phi - ref_phi)
+        out.write(f"{tag},{summary['n_nodes']},{summary['wall_seconds']:.3f},{summary['steps']},"
+                  f"{err.max():.5f},{err.mean():.5f},{curve[-1, 2]:.6f},{curve[-1, 0]:.6f}\n")
+
+fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
+for tag, (curve, summary) in runs.items():
+    a.plot(curve[:, 0], curve[:, 1], ".-", ms=3, lw=1, label=f"{tag} ({summary['n_nodes']} nodes)")
+a.axhline(np.pi / 4, color="gray", lw=0.5)
+a.set_xlabel("P / E"); a.set_ylabel("φ = A / L²"); a.set_title("one soft disc, ν = 0.495, four walls")
+a.legend(fontsize=7)
+for tag, (curve, summary) in runs.items():
+    if tag == reference:
+        continue
+    phi = np.interp(grid, curve[:, 0], curve[:, 1])
+    b.loglog(summary["wall_seconds"], np.abs(phi - ref_phi).max(), "o")
+    b.annotate(tag, (summary["wall_seconds"], np.abs(phi - ref_phi).max()), fontsize=7)
+b.set_xlabel("wall time [s] (this machine, 1 thread)"); b.set_ylabel("max |φ − φ_ref| over P/E ∈ [0, 1]")
+b.set_title(f"error against {reference}")
+fig.tight_layout(); fig.savefig(out_png, dpi=130)
+print(open(out_csv).read())
