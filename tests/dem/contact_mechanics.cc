@@ -5,24 +5,18 @@
 #include <softpack/dynamics/dem_solver.h>
 #include <softpack/dynamics/time_step.h>
 
+#include "../checks.h"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
 
 using namespace softpack;
+using softpack_tests::check;
 
 namespace
 {
-  int n_failed = 0;
-
-  // Prints a value and whether it is within tol of the expectation.
-  void check(const char *what, const double value, const double expected, const double tol)
-  {
-    const bool ok = std::abs(value - expected) <= tol;
-    n_failed += !ok;
-    std::printf("%-52s %12.6f  expected %10.6f ± %.1e  %s\n", what, value, expected, tol, ok ? "ok" : "FAILED");
-  }
 
   ContactLaw law(const double e, const double mu)
   {
@@ -194,6 +188,5 @@ int main()
     check("z of that chain (walls count)", m2.z, 2.0, 1e-12);
   }
 
-  std::printf("%s\n", n_failed == 0 ? "all checks passed" : "SOME CHECKS FAILED");
-  return n_failed == 0 ? 0 : 1;
+  return softpack_tests::report();
 }

@@ -2,22 +2,14 @@
 // frame indifference, and the consistent tangent against finite differences.
 #include <softpack/material/neo_hookean.h>
 
+#include "../checks.h"
+
 #include <cmath>
 #include <cstdio>
 
 using namespace dealii;
 using softpack::NeoHookean;
-
-namespace
-{
-  int n_failed = 0;
-  void check(const char *what, const double value, const double expected, const double tol)
-  {
-    const bool ok = std::abs(value - expected) <= tol;
-    n_failed += !ok;
-    std::printf("%-58s %12.6f  expected %10.6f ± %.0e  %s\n", what, value, expected, tol, ok ? "ok" : "FAILED");
-  }
-} // namespace
+using softpack_tests::check;
 
 int main()
 {
@@ -89,6 +81,5 @@ int main()
         }
     check("tangent dP/dF against finite differences / E", worst, 0, 1e-8);
   }
-  std::printf("%s\n", n_failed ? "SOME CHECKS FAILED" : "all checks passed");
-  return n_failed ? 1 : 0;
+  return softpack_tests::report();
 }
