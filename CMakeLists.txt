@@ -23,3 +23,9 @@ deal_ii_setup_target(softpack)
 
 enable_testing()
 add_subdirectory(tests)
+
+# Benchmarks: built on request only (cmake --build build --target soft_force_kernel).
+add_executable(soft_force_kernel EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/bench/soft_force_kernel.cc)
+target_link_libraries(soft_force_kernel softpack_lib)
+deal_ii_setup_target(soft_force_kernel)
+set_target_properties(soft_force_kernel PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
