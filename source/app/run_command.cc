@@ -297,6 +297,13 @@ namespace softpack
     if (!testing)
       std::printf("steps: %lu\nsimulated time: %.6g s\nwall time: %.1f s\noutput: %s/\n", step, time,
                   progress.elapsed(), dir.c_str());
+    std::fflush(stdout);
+    if (p.analysis.enabled && jammed)
+      {
+        char threshold[32];
+        std::snprintf(threshold, sizeof threshold, "%.17g", p.analysis.force_threshold);
+        return analyse_command({dir + "/final.h5", "-o", dir, "--force-threshold", threshold});
+      }
     return 0;
   }
 

@@ -266,6 +266,25 @@ namespace softpack
     prm.leave_subsection();
   }
 
+  void AnalysisParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Analysis");
+    prm.declare_entry("Cell analysis", "true", Bool(),
+                      "true: a compression run ends with the cell analysis of its final state "
+                      "(analysis.json, cells.csv, quadrons.csv beside final.h5, as `softpack analyse`).");
+    prm.declare_entry("Force threshold", "0", Double(0, max_double),
+                      "A contact bears force when its normal force exceeds this multiple of the mean (>= 0).");
+    prm.leave_subsection();
+  }
+
+  void AnalysisParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Analysis");
+    enabled         = prm.get_bool("Cell analysis");
+    force_threshold = prm.get_double("Force threshold");
+    prm.leave_subsection();
+  }
+
   void OutputParameters::declare_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Output");
@@ -308,6 +327,7 @@ namespace softpack
     CompressionParameters::declare_parameters(prm);
     TimeIntegrationParameters::declare_parameters(prm);
     OutputParameters::declare_parameters(prm);
+    AnalysisParameters::declare_parameters(prm);
   }
 
   void Parameters::parse_parameters(ParameterHandler &prm)
@@ -324,6 +344,7 @@ namespace softpack
     compression.parse_parameters(prm);
     time_integration.parse_parameters(prm);
     output.parse_parameters(prm);
+    analysis.parse_parameters(prm);
   }
 
   void Parameters::check(const std::string &file) const

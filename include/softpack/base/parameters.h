@@ -113,6 +113,16 @@ namespace softpack
     void        parse_parameters(dealii::ParameterHandler &prm);
   };
 
+  /** @brief The cell analysis a compression run ends with (`softpack analyse` on its final.h5). */
+  struct AnalysisParameters
+  {
+    bool   enabled         = true;
+    double force_threshold = 0.0; // force-bearing: normal force above this × the mean
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    void        parse_parameters(dealii::ParameterHandler &prm);
+  };
+
   /** @brief What a run writes and prints. */
   struct OutputParameters
   {
@@ -141,6 +151,7 @@ namespace softpack
     CompressionParameters     compression;
     TimeIntegrationParameters time_integration;
     OutputParameters          output;
+    AnalysisParameters        analysis;
 
     static void declare_parameters(dealii::ParameterHandler &prm);
     void        parse_parameters(dealii::ParameterHandler &prm);
