@@ -7,6 +7,7 @@
 #include <softpack/base/progress.h>
 #include <softpack/io/csv_writer.h>
 #include <softpack/io/json_writer.h>
+#include <softpack/quasistatic/quasistatic_solver.h>
 #include <softpack/scene/domain.h>
 #include <softpack/soft/soft_bodies.h>
 
@@ -40,8 +41,9 @@ namespace softpack
     double       omega2_wall = 0;
     for (std::size_t i = 0; i < shape.n_nodes(); ++i)
       omega2_wall = std::max(omega2_wall, k_wall * shape.boundary_node_length[i] * R / grain.mass[i]);
-    const double omega_max = std::sqrt(std::pow(grain.max_frequency(R), 2) + omega2_wall);
-    const double dt        = p.soft_bodies.safety_factor * 2 / omega_max;
+    const bool   implicit  = p.soft_bodies.solver == "implicit";
+    const double omega_max = implicit ? 0.0 : std::sqrt(std::pow(grain.max_frequency(R), 2) + omega2_wall);
+    const double dt        = implicit ? 0.0 : p.soft_bodies.safety_factor * 2 / omega_max;
     // Mass-proportional damping at ζ of the lowest shear mode, ω₁ ≈ c_s / R.
     const double omega_low = std::sqrt(law.shear_modulus() / rho) / R;
     const double alpha     = 2 * sg.relaxation_damping * omega_low;
@@ -121,7 +123,8 @@ namespace softpack
     if (!p.output.testing)
       std::cout << "softpack run: single grain, " << shape.n_nodes() << " nodes (" << shape.n_cells()
                 << " cells of degree " << p.soft_bodies.degree << ", " << shape.boundary_nodes.size()
-                << " on the boundary), dt = " << dt << " s\n";
+                << " on the boundary), "
+                << (implicit ? std::string("implicit Newton") : "dt = " + std::to_string(dt) + " s") << "\n";
 
     // Displacement control: each load step shrinks the box by a strain increment, spread over
     // a ramp of steps (walls and nodes strained affinely about the centre), then holds the walls
@@ -132,9 +135,58 @@ namespace softpack
     const double        p_final = E * sg.final_pressure_over_e, dp = p_final / sg.n_load_steps;
     double              increment = 0.005, last_p = 0, last_strain = 0, strain = 0;
     unsigned long       total_steps = 0;
-    unsigned int        level = 0;
+    unsigned int        level = 0, cutbacks = 0;
     forces();
-    while (pressure() < p_final * (1 - 1e-9))
+
+    // Implicit: the same load steps (the same secant rule for the increment), each solved to
+    // equilibrium by Newton from the affinely scaled last equilibrium; a step that fails is cut
+    // in half from the last equilibrium.
+    if (implicit)
+      {
+        QuasiStaticSolver solver(grain, k_wall);
+        solver.set_constrained_dofs(QuasiStaticSolver::symmetry_constraints(grain, 0));
+        const QuasiStaticSolver::Settings settings;
+        while (pressure() < p_final * (1 - 1e-9))
+          {
+            ++level;
+            if (level > 100 * sg.n_load_steps)
+              throw RunAborted("the single grain did not reach P/E = " + std::to_string(sg.final_pressure_over_e));
+            const double s = 1 - increment;
+            for (std::size_t i = 0; i < n; ++i)
+              grain.x[i] *= s, grain.y[i] *= s;
+            solver.box = Domain{box.x_min * s, box.x_max * s, box.y_min * s, box.y_max * s};
+            const auto report = solver.solve(settings);
+            if (!report.converged)
+              {
+                grain.x = good_x, grain.y = good_y;
+                ++cutbacks;
+                increment *= 0.5;
+                if (increment < 1e-8)
+                  abort_run("load step " + std::to_string(level) + ": Newton failed even at a strain increment of " +
+                            std::to_string(increment) + ": " + report.failure);
+                continue;
+              }
+            box = solver.box;
+            wall_force = solver.wall_forces();
+            total_steps += report.iterations;
+            strain = 1 - box.width() / (2 * R);
+            const double a = grain.area(0), pn = pressure();
+            curve.row({pn / E, a / box.area(), a / area0});
+            good_x = grain.x, good_y = grain.y;
+            if (pn > last_p)
+              increment = std::clamp(std::min(dp, p_final - pn + 1e-6 * dp) * (strain - last_strain) / (pn - last_p), 1e-4, 0.02);
+            last_p = pn, last_strain = strain;
+            if (progress.due())
+              {
+                char line[160];
+                std::snprintf(line, sizeof line, "load step %u  P/E %.4f  phi %.5f  Newton %u", level, pn / E,
+                              a / box.area(), report.iterations);
+                progress.print(line, progress.elapsed() / std::max(1e-9, pn) * (p_final - pn));
+              }
+          }
+      }
+
+    while (!implicit && pressure() < p_final * (1 - 1e-9))
       {
         ++level;
         if (level > 100 * sg.n_load_steps)
@@ -220,12 +272,16 @@ namespace softpack
     summary.add("n_nodes", shape.n_nodes());
     summary.add("time_step", dt);
     summary.add("steps", total_steps);
+    summary.add("solver", p.soft_bodies.solver);
+    if (implicit)
+      summary.add("load_step_cutbacks", cutbacks);
     summary.add("wall_seconds", progress.elapsed());
     summary.write_atomically(dir + "/summary.json");
     std::printf("single grain: P/E %.6f  phi %.6f  area_ratio %.6f  sphericity %.6f\n", pressure() / E,
                 a / box.area(), a / area0, 4 * M_PI * a / (perimeter * perimeter));
     if (!p.output.testing)
-      std::printf("%lu steps, %.1f s, %s/single_grain.csv\n", total_steps, progress.elapsed(), dir.c_str());
+      std::printf("%lu %s, %.1f s, %s/single_grain.csv\n", total_steps, implicit ? "Newton iterations" : "steps",
+                  progress.elapsed(), dir.c_str());
     return 0;
   }
 } // namespace softpack

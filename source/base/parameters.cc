@@ -145,6 +145,10 @@ namespace softpack
     prm.declare_entry("Integration", "selective reduced", Selection("selective reduced|full"),
                       "selective reduced: the volumetric energy λ/2 (ln J)² with the reduced Gauss rule "
                       "(no locking at ν → 0.5); full: everything with the full rule (locks, kept to show it).");
+    prm.declare_entry("Solver", "explicit", Selection("explicit|implicit"),
+                      "explicit: damped velocity Verlet to rest at each load step; implicit: Newton's method "
+                      "on the same discrete equilibrium (consistent tangent, UMFPACK), the accuracy reference "
+                      "(Scene = single grain only).");
     prm.leave_subsection();
   }
 
@@ -155,6 +159,7 @@ namespace softpack
     degree        = prm.get_integer("Element degree");
     safety_factor = prm.get_double("Safety factor");
     selective_integration = prm.get("Integration") == "selective reduced";
+    solver                = prm.get("Solver");
     prm.leave_subsection();
   }
 

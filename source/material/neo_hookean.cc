@@ -47,4 +47,39 @@ namespace softpack
                              a * F_inv_T[i][L] * F_inv_T[k][J_];
     return A;
   }
+
+  Tensor<2, 2> NeoHookean::first_piola_kirchhoff_shear(const Tensor<2, 2> &F) const
+  {
+    return lame_mu * (F - transpose(invert(F)));
+  }
+
+  Tensor<2, 2> NeoHookean::first_piola_kirchhoff_volumetric(const Tensor<2, 2> &F) const
+  {
+    return lame_lambda * std::log(determinant(F)) * transpose(invert(F));
+  }
+
+  Tensor<4, 2> NeoHookean::first_elasticity_tensor_shear(const Tensor<2, 2> &F) const
+  {
+    const Tensor<2, 2> F_inv_T = transpose(invert(F));
+    Tensor<4, 2>       A;
+    for (unsigned int i = 0; i < 2; ++i)
+      for (unsigned int J_ = 0; J_ < 2; ++J_)
+        for (unsigned int k = 0; k < 2; ++k)
+          for (unsigned int L = 0; L < 2; ++L)
+            A[i][J_][k][L] = lame_mu * ((i == k && J_ == L) + F_inv_T[i][L] * F_inv_T[k][J_]);
+    return A;
+  }
+
+  Tensor<4, 2> NeoHookean::first_elasticity_tensor_volumetric(const Tensor<2, 2> &F) const
+  {
+    const Tensor<2, 2> F_inv_T = transpose(invert(F));
+    const double       ln_j    = std::log(determinant(F));
+    Tensor<4, 2>       A;
+    for (unsigned int i = 0; i < 2; ++i)
+      for (unsigned int J_ = 0; J_ < 2; ++J_)
+        for (unsigned int k = 0; k < 2; ++k)
+          for (unsigned int L = 0; L < 2; ++L)
+            A[i][J_][k][L] = lame_lambda * (F_inv_T[i][J_] * F_inv_T[k][L] - ln_j * F_inv_T[i][L] * F_inv_T[k][J_]);
+    return A;
+  }
 } // namespace softpack

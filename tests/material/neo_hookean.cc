@@ -80,6 +80,36 @@ int main()
               worst = std::max(worst, std::abs(dP[i][J] - A[i][J][k][L]) / E);
         }
     check("tangent dP/dF against finite differences / E", worst, 0, 1e-8);
+
+    // The shear and volumetric parts (integrated on different rules): they sum to P and A,
+    // and each tangent is the derivative of its own stress (same h and tolerance as above).
+    check("P_shear + P_volumetric against P: |difference| / E",
+          (law.first_piola_kirchhoff_shear(F) + law.first_piola_kirchhoff_volumetric(F) -
+           law.first_piola_kirchhoff(F)).norm() / E, 0, tol);
+    check("A_shear + A_volumetric against A: |difference| / E",
+          (law.first_elasticity_tensor_shear(F) + law.first_elasticity_tensor_volumetric(F) - A).norm() / E, 0, tol);
+    for (const bool volumetric : {false, true})
+      {
+        auto P_part = [&](const Tensor<2, 2> &X) {
+          return volumetric ? law.first_piola_kirchhoff_volumetric(X) : law.first_piola_kirchhoff_shear(X);
+        };
+        const auto A_part = volumetric ? law.first_elasticity_tensor_volumetric(F) : law.first_elasticity_tensor_shear(F);
+        double     worst_part = 0;
+        for (unsigned int k = 0; k < 2; ++k)
+          for (unsigned int L = 0; L < 2; ++L)
+            {
+              Tensor<2, 2> Fp = F, Fm = F;
+              Fp[k][L] += h;
+              Fm[k][L] -= h;
+              const Tensor<2, 2> dP = (P_part(Fp) - P_part(Fm)) / (2 * h);
+              for (unsigned int i = 0; i < 2; ++i)
+                for (unsigned int J = 0; J < 2; ++J)
+                  worst_part = std::max(worst_part, std::abs(dP[i][J] - A_part[i][J][k][L]) / E);
+            }
+        check(volumetric ? "volumetric tangent against finite differences / E" :
+                           "shear tangent against finite differences / E",
+              worst_part, 0, 1e-8);
+      }
   }
   return softpack_tests::report();
 }

@@ -34,6 +34,19 @@ namespace softpack
     /** Consistent tangent A = ∂P/∂F, A_iJkL, for Newton. */
     dealii::Tensor<4, 2> first_elasticity_tensor(const dealii::Tensor<2, 2> &F) const;
 
+    /**
+     * The two parts of P and of its tangent that selective reduced integration integrates with
+     * different rules (they sum to first_piola_kirchhoff() and first_elasticity_tensor()):
+     * the shear part of W = G/2 (tr C − 2 − 2 ln J), P_G = G (F − F⁻ᵀ),
+     * A_G = G 𝕀 + G F⁻ᵀ⊠F⁻ᵀ (A_G,iJkL = G δ_ik δ_JL + G F⁻ᵀ_iL F⁻ᵀ_kJ), on the full rule; and the
+     * volumetric part of W = λ/2 (ln J)², P_λ = λ ln J F⁻ᵀ, A_λ = λ F⁻ᵀ⊗F⁻ᵀ − λ ln J F⁻ᵀ⊠F⁻ᵀ,
+     * on the reduced rule.
+     */
+    dealii::Tensor<2, 2> first_piola_kirchhoff_shear(const dealii::Tensor<2, 2> &F) const;
+    dealii::Tensor<2, 2> first_piola_kirchhoff_volumetric(const dealii::Tensor<2, 2> &F) const;
+    dealii::Tensor<4, 2> first_elasticity_tensor_shear(const dealii::Tensor<2, 2> &F) const;
+    dealii::Tensor<4, 2> first_elasticity_tensor_volumetric(const dealii::Tensor<2, 2> &F) const;
+
   private:
     double lame_lambda, lame_mu;
   };

@@ -28,6 +28,9 @@ namespace softpack
     std::size_t n_nodes() const { return x.size(); }
     std::size_t first_node(std::size_t b) const { return b * tpl.n_nodes(); }
     const SoftBodyTemplate &shape() const { return tpl; }
+    const NeoHookean       &material() const { return law; }
+    /** Whether the volumetric energy is integrated with the reduced rule. */
+    bool selective_integration() const { return selective; }
 
     /**
      * Sets f to minus the internal forces. Returns the smallest J met at a quadrature point and

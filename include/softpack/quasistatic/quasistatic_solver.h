@@ -1,0 +1,100 @@
+#pragma once
+
+#include <softpack/scene/domain.h>
+#include <softpack/soft/soft_bodies.h>
+
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/sparsity_pattern.h>
+#include <deal.II/lac/vector.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace softpack
+{
+  /**
+   * @brief Implicit quasi-static equilibrium of the soft bodies of one SoftBodies set in a box of
+   * four rigid frictionless walls: Newton's method on the nodal positions, on the same
+   * discretisation and the same forces as the explicit solver.
+   *
+   * Unknowns: 2 per node, dof 2 i + c for node i (all bodies, in SoftBodies' order) and
+   * component c. The residual is r = −(f_int + f_wall), f_int from SoftBodies::internal_forces()
+   * (selective reduced integration: the shear part on the full rule, the volumetric part on the
+   * reduced rule) and f_wall the penalty per unit boundary length k_wall d along the boundary
+   * faces, exactly as the explicit single-grain scene applies it. The tangent ∂r/∂x is
+   * consistent:
+   * - material: K_ab,ik = Σ_q w_q g_a,J A_iJkL g_b,L, with A the shear tangent of NeoHookean on
+   *   the full rule and the volumetric tangent on the reduced rule;
+   * - walls, per active face point (overlap d > 0, push direction e): k_wall N_a N_b ds e⊗e,
+   *   plus the change of the length element ds = |dx/ds| w with the nodes, −k_wall d N_a e ⊗ t̂ N'_b w
+   *   (O(d/h) beside the first; without it Newton would converge linearly, at that rate).
+   * The last term makes the matrix slightly unsymmetric; SparseDirectUMFPACK (LU) does not care.
+   *
+   * Rigid modes (translations, and the rotation the frictionless walls leave free) are removed by
+   * constraining a few dofs to zero increment: rows and columns replaced by the identity.
+   */
+  class QuasiStaticSolver
+  {
+  public:
+    struct Settings
+    {
+      /** Converged when |r|₂ ≤ tolerance × force scale (the total wall force, at least 1e-3 E R). */
+      double       tolerance      = 1e-9;
+      unsigned int max_iterations = 25;
+      /** Halvings of the Newton step before the solve gives up (then the caller cuts the load step). */
+      unsigned int max_backtracks = 12;
+    };
+
+    struct Report
+    {
+      bool                converged  = false;
+      unsigned int        iterations = 0;
+      std::vector<double> residual_norms; // |r|₂ before each iteration, and the last one
+      std::string         failure;        // why it did not converge
+    };
+
+    QuasiStaticSolver(SoftBodies &bodies, double k_wall);
+
+    /** The walls; the solve moves nodes only. */
+    Domain box;
+
+    /** Dofs held at their current value (increment zero): the rigid-mode constraints. */
+    void set_constrained_dofs(const std::vector<unsigned int> &dofs);
+
+    /**
+     * The minimal symmetric set for one body of a template with nodes at its centre and on its
+     * +x axis, centred in the box: both dofs of the centre node (translations) and the y dof of
+     * the outermost node on the +x axis (rotation). They hold by the symmetry of disc, mesh and
+     * box, so they carry no reaction at the symmetric equilibrium.
+     */
+    static std::vector<unsigned int> symmetry_constraints(const SoftBodies &bodies, std::size_t body);
+
+    /**
+     * r = −(f_int + f_wall) at the current positions (constrained entries kept: they are
+     * reported, not zeroed). Returns the smallest J met at a quadrature point (and its body).
+     */
+    double residual(dealii::Vector<double> &r, std::size_t &body_of_min_j);
+
+    /** The consistent tangent ∂r/∂x at the current positions (no constraints applied). */
+    void assemble_tangent();
+    const dealii::SparseMatrix<double> &tangent() const { return matrix; }
+
+    /** Newton with backtracking from the current positions; on failure the positions are restored. */
+    Report solve(const Settings &settings);
+
+    /** Wall forces (left, right, bottom, top; magnitudes) of the last residual() call. */
+    const std::array<double, 4> &wall_forces() const { return wall_force; }
+
+  private:
+    SoftBodies                  &bodies;
+    double                       k_wall;
+    std::vector<unsigned int>    constrained;
+    dealii::SparsityPattern      sparsity;
+    dealii::SparseMatrix<double> matrix;
+    std::array<double, 4>        wall_force{};
+    std::vector<double>          fx, fy;
+
+    double residual_norm(const dealii::Vector<double> &r) const;
+  };
+} // namespace softpack

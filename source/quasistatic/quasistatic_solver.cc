@@ -1,0 +1,322 @@
+#include <softpack/quasistatic/quasistatic_solver.h>
+
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/sparse_direct.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace softpack
+{
+  using namespace dealii;
+
+  namespace
+  {
+    // Direction each wall pushes a body: left +x, right −x, bottom +y, top −y.
+    constexpr double push_x[4] = {1, -1, 0, 0}, push_y[4] = {0, 0, 1, -1};
+  } // namespace
+
+  QuasiStaticSolver::QuasiStaticSolver(SoftBodies &b, const double k)
+    : bodies(b)
+    , k_wall(k)
+  {
+    // Sparsity from the template's cell node lists, 2 dofs per node, body after body.
+    const SoftBodyTemplate &tpl     = bodies.shape();
+    const unsigned int      n_shape = tpl.nodes_per_cell();
+    DynamicSparsityPattern  dsp(2 * bodies.n_nodes());
+    std::vector<types::global_dof_index> dofs(2 * n_shape);
+    for (std::size_t body = 0; body < bodies.n_bodies(); ++body)
+      for (std::size_t c = 0; c < tpl.n_cells(); ++c)
+        {
+          for (unsigned int a = 0; a < n_shape; ++a)
+            for (unsigned int i = 0; i < 2; ++i)
+              dofs[2 * a + i] = 2 * (bodies.first_node(body) + tpl.cell_nodes[c * n_shape + a]) + i;
+          for (const auto row : dofs)
+            dsp.add_entries(row, dofs.begin(), dofs.end());
+        }
+    sparsity.copy_from(dsp);
+    matrix.reinit(sparsity);
+  }
+
+  void QuasiStaticSolver::set_constrained_dofs(const std::vector<unsigned int> &dofs)
+  {
+    constrained = dofs;
+  }
+
+  std::vector<unsigned int> QuasiStaticSolver::symmetry_constraints(const SoftBodies &bodies, const std::size_t body)
+  {
+    const SoftBodyTemplate &tpl = bodies.shape();
+    const double            eps = 1e-10;
+    unsigned int            centre = tpl.n_nodes(), on_axis = tpl.n_nodes();
+    for (unsigned int k = 0; k < tpl.n_nodes(); ++k)
+      {
+        if (std::abs(tpl.reference_x[k]) < eps && std::abs(tpl.reference_y[k]) < eps)
+          centre = k;
+        if (std::abs(tpl.reference_y[k]) < eps && tpl.reference_x[k] > eps &&
+            (on_axis == tpl.n_nodes() || tpl.reference_x[k] > tpl.reference_x[on_axis]))
+          on_axis = k;
+      }
+    if (centre == tpl.n_nodes() || on_axis == tpl.n_nodes())
+      throw std::logic_error("QuasiStaticSolver: the template has no node at the centre or on the +x axis");
+    const unsigned int offset = bodies.first_node(body);
+    return {2 * (offset + centre), 2 * (offset + centre) + 1, 2 * (offset + on_axis) + 1};
+  }
+
+  double QuasiStaticSolver::residual(Vector<double> &r, std::size_t &worst_body)
+  {
+    const double min_j = bodies.internal_forces(fx, fy, worst_body);
+    r.reinit(2 * bodies.n_nodes());
+    wall_force = {0, 0, 0, 0};
+    const auto        &faces = bodies.shape().boundary_faces;
+    const unsigned int m     = faces.nodes_per_face;
+    for (std::size_t body = 0; body < bodies.n_bodies(); ++body)
+      {
+        const std::size_t offset = bodies.first_node(body);
+        for (unsigned int f = 0; f < faces.n_faces; ++f)
+          for (unsigned int q = 0; q < faces.n_points; ++q)
+            {
+              const std::size_t fq = f * faces.n_points + q;
+              double            px = 0, py = 0, tx = 0, ty = 0;
+              for (unsigned int a = 0; a < m; ++a)
+                {
+                  const std::size_t i = offset + faces.nodes[f * m + a];
+                  px += faces.value[fq * m + a] * bodies.x[i];
+                  py += faces.value[fq * m + a] * bodies.y[i];
+                  tx += faces.derivative[fq * m + a] * bodies.x[i];
+                  ty += faces.derivative[fq * m + a] * bodies.y[i];
+                }
+              const double ds   = std::hypot(tx, ty) * faces.weight[fq];
+              const double d[4] = {box.x_min - px, px - box.x_max, box.y_min - py, py - box.y_max};
+              for (unsigned int w = 0; w < 4; ++w)
+                if (d[w] > 0)
+                  {
+                    const double f_line = k_wall * d[w] * ds;
+                    wall_force[w] += f_line;
+                    for (unsigned int a = 0; a < m; ++a)
+                      {
+                        const std::size_t i     = offset + faces.nodes[f * m + a];
+                        const double      share = faces.value[fq * m + a] * f_line;
+                        fx[i] += share * push_x[w];
+                        fy[i] += share * push_y[w];
+                      }
+                  }
+            }
+      }
+    for (std::size_t i = 0; i < bodies.n_nodes(); ++i)
+      r[2 * i] = -fx[i], r[2 * i + 1] = -fy[i];
+    return min_j;
+  }
+
+  void QuasiStaticSolver::assemble_tangent()
+  {
+    matrix = 0;
+    const SoftBodyTemplate &tpl     = bodies.shape();
+    const NeoHookean       &law     = bodies.material();
+    const unsigned int      n_shape = tpl.nodes_per_cell(), n_local = 2 * n_shape;
+    FullMatrix<double>      k_local(n_local, n_local);
+    std::vector<types::global_dof_index> dofs(n_local);
+    std::vector<double>     ex(n_shape), ey(n_shape);
+    for (std::size_t body = 0; body < bodies.n_bodies(); ++body)
+      {
+        const std::size_t offset = bodies.first_node(body);
+        const double      inv_r  = 1 / bodies.radius[body];
+        for (std::size_t c = 0; c < tpl.n_cells(); ++c)
+          {
+            const unsigned int *nodes = &tpl.cell_nodes[c * n_shape];
+            for (unsigned int a = 0; a < n_shape; ++a)
+              {
+                ex[a] = bodies.x[offset + nodes[a]], ey[a] = bodies.y[offset + nodes[a]];
+                dofs[2 * a] = 2 * (offset + nodes[a]), dofs[2 * a + 1] = 2 * (offset + nodes[a]) + 1;
+              }
+            k_local = 0;
+            for (const bool volumetric : {false, true})
+              {
+                const auto &rule = volumetric && bodies.selective_integration() ? tpl.reduced : tpl.full;
+                for (unsigned int q = 0; q < rule.n_points; ++q)
+                  {
+                    const std::size_t cq = c * rule.n_points + q;
+                    const double *dx = &rule.grad_x[cq * n_shape], *dy = &rule.grad_y[cq * n_shape];
+                    Tensor<2, 2>  F;
+                    for (unsigned int a = 0; a < n_shape; ++a)
+                      {
+                        F[0][0] += ex[a] * dx[a], F[0][1] += ex[a] * dy[a];
+                        F[1][0] += ey[a] * dx[a], F[1][1] += ey[a] * dy[a];
+                      }
+                    F *= inv_r;
+                    if (!(determinant(F) > 0))
+                      continue; // the residual reports inverted elements; never assembled from them
+                    const Tensor<4, 2> A =
+                      volumetric ? law.first_elasticity_tensor_volumetric(F) : law.first_elasticity_tensor_shear(F);
+                    // K_ab,ik = ∫ ∇N_a,J A_iJkL ∇N_b,L dA: ∇N = g/r, dA = w r², so the weight alone.
+                    const double w = rule.weight[cq];
+                    for (unsigned int b = 0; b < n_shape; ++b)
+                      {
+                        const double gb[2] = {dx[b], dy[b]};
+                        // B_iJ,k = A_iJkL g_b,L
+                        double Bg[2][2][2];
+                        for (unsigned int i = 0; i < 2; ++i)
+                          for (unsigned int J = 0; J < 2; ++J)
+                            for (unsigned int k = 0; k < 2; ++k)
+                              Bg[i][J][k] = A[i][J][k][0] * gb[0] + A[i][J][k][1] * gb[1];
+                        for (unsigned int a = 0; a < n_shape; ++a)
+                          for (unsigned int i = 0; i < 2; ++i)
+                            for (unsigned int k = 0; k < 2; ++k)
+                              k_local(2 * a + i, 2 * b + k) += w * (dx[a] * Bg[i][0][k] + dy[a] * Bg[i][1][k]);
+                      }
+                  }
+              }
+            matrix.add(dofs, k_local);
+          }
+
+        // Wall penalty on the active face points (see the class documentation).
+        const auto        &faces = tpl.boundary_faces;
+        const unsigned int m     = faces.nodes_per_face;
+        FullMatrix<double> k_face(2 * m, 2 * m);
+        std::vector<types::global_dof_index> face_dofs(2 * m);
+        for (unsigned int f = 0; f < faces.n_faces; ++f)
+          {
+            k_face = 0;
+            bool active = false;
+            for (unsigned int a = 0; a < m; ++a)
+              {
+                face_dofs[2 * a]     = 2 * (offset + faces.nodes[f * m + a]);
+                face_dofs[2 * a + 1] = face_dofs[2 * a] + 1;
+              }
+            for (unsigned int q = 0; q < faces.n_points; ++q)
+              {
+                const std::size_t fq = f * faces.n_points + q;
+                const double     *N = &faces.value[fq * m], *dN = &faces.derivative[fq * m];
+                double            px = 0, py = 0, tx = 0, ty = 0;
+                for (unsigned int a = 0; a < m; ++a)
+                  {
+                    const std::size_t i = offset + faces.nodes[f * m + a];
+                    px += N[a] * bodies.x[i], py += N[a] * bodies.y[i];
+                    tx += dN[a] * bodies.x[i], ty += dN[a] * bodies.y[i];
+                  }
+                const double t_len = std::hypot(tx, ty), ds = t_len * faces.weight[fq];
+                const double t_hat[2] = {tx / t_len, ty / t_len};
+                const double d[4] = {box.x_min - px, px - box.x_max, box.y_min - py, py - box.y_max};
+                for (unsigned int w = 0; w < 4; ++w)
+                  if (d[w] > 0)
+                    {
+                      active = true;
+                      const double e[2] = {push_x[w], push_y[w]};
+                      for (unsigned int a = 0; a < m; ++a)
+                        for (unsigned int b = 0; b < m; ++b)
+                          for (unsigned int i = 0; i < 2; ++i)
+                            for (unsigned int k = 0; k < 2; ++k)
+                              k_face(2 * a + i, 2 * b + k) +=
+                                k_wall * N[a] * e[i] * (N[b] * ds * e[k] - d[w] * faces.weight[fq] * t_hat[k] * dN[b]);
+                    }
+              }
+            if (active)
+              matrix.add(face_dofs, k_face);
+          }
+      }
+  }
+
+  double QuasiStaticSolver::residual_norm(const Vector<double> &r) const
+  {
+    double s = r.norm_sqr();
+    for (const auto c : constrained)
+      s -= r[c] * r[c];
+    return std::sqrt(std::max(s, 0.0));
+  }
+
+  QuasiStaticSolver::Report QuasiStaticSolver::solve(const Settings &settings)
+  {
+    Report              report;
+    const auto          x_start = bodies.x, y_start = bodies.y;
+    const std::size_t   n = bodies.n_nodes();
+    Vector<double>      r, r_trial, du(2 * n), rhs(2 * n);
+    std::size_t         body;
+    double              r_max = 0;
+    for (const double rad : bodies.radius)
+      r_max = std::max(r_max, rad);
+    const double force_floor = 1e-3 * bodies.material().shear_modulus() * r_max;
+    auto         fail = [&](const std::string &why) {
+      bodies.x = x_start, bodies.y = y_start;
+      report.converged = false;
+      report.failure   = why;
+      return report;
+    };
+
+    double min_j = residual(r, body);
+    if (!(min_j > 0))
+      return fail("inverted element (J = " + std::to_string(min_j) + ") in soft body " + std::to_string(body) +
+                  " at the start of the solve");
+    double norm = residual_norm(r);
+    SparseDirectUMFPACK lu;
+    for (;; ++report.iterations)
+      {
+        report.residual_norms.push_back(norm);
+        const double scale = std::max(force_floor, wall_force[0] + wall_force[1] + wall_force[2] + wall_force[3]);
+        if (norm <= settings.tolerance * scale)
+          {
+            report.converged = true;
+            return report;
+          }
+        if (report.iterations == settings.max_iterations)
+          return fail("no convergence in " + std::to_string(settings.max_iterations) + " Newton iterations (|r| = " +
+                      std::to_string(norm / scale) + " of the force scale)");
+
+        assemble_tangent();
+        // Constraints: identity rows and columns, zero increment.
+        double diagonal = 0;
+        for (std::size_t i = 0; i < 2 * n; ++i)
+          diagonal += std::abs(matrix.diag_element(i));
+        diagonal /= 2 * n;
+        for (std::size_t i = 0; i < 2 * n; ++i)
+          rhs[i] = -r[i];
+        for (const auto c : constrained)
+          {
+            for (auto it = matrix.begin(c); it != matrix.end(c); ++it)
+              {
+                matrix.set(it->column(), c, 0.0);
+                it->value() = 0;
+              }
+            matrix.set(c, c, diagonal);
+            rhs[c] = 0;
+          }
+        lu.initialize(matrix);
+        lu.vmult(du, rhs);
+
+        // Backtracking on |r|: the full step first, halved while it inverts an element or
+        // does not reduce the residual.
+        const auto   x0 = bodies.x, y0 = bodies.y;
+        double       alpha    = 1;
+        bool         accepted = false;
+        for (unsigned int k = 0; k <= settings.max_backtracks && !accepted; ++k, alpha *= 0.5)
+          {
+            for (std::size_t i = 0; i < n; ++i)
+              bodies.x[i] = x0[i] + alpha * du[2 * i], bodies.y[i] = y0[i] + alpha * du[2 * i + 1];
+            min_j = residual(r_trial, body);
+            const double trial = residual_norm(r_trial);
+            if (min_j > 0 && std::isfinite(trial) && trial < (1 - 1e-4 * alpha) * norm)
+              {
+                accepted = true;
+                r.swap(r_trial);
+                norm = trial;
+              }
+          }
+        if (!accepted)
+          {
+            bodies.x = x0, bodies.y = y0;
+            residual(r, body); // restores the wall forces of the accepted state
+            if (norm <= 1e3 * settings.tolerance * scale)
+              {
+                // Round-off floor: no descent left, but the residual is within a few digits of
+                // the tolerance. Accept, and say so in the residual history.
+                report.residual_norms.push_back(norm);
+                report.converged = true;
+                return report;
+              }
+            return fail("the Newton step does not reduce the residual even cut " +
+                        std::to_string(settings.max_backtracks) + " times (|r| = " + std::to_string(norm / scale) +
+                        " of the force scale" + (min_j > 0 ? "" : ", trial steps invert elements") + ")");
+          }
+      }
+  }
+} // namespace softpack
