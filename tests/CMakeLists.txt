@@ -4,6 +4,7 @@ add_subdirectory(run)
 add_subdirectory(input)
 add_subdirectory(material)
 add_subdirectory(soft)
+add_subdirectory(quasistatic)
 add_subdirectory(analysis)
 
 # Every parameter file a user is given must parse.

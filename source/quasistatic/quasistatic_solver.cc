@@ -219,10 +219,15 @@ namespace softpack
 
   double QuasiStaticSolver::residual_norm(const Vector<double> &r) const
   {
-    double s = r.norm_sqr();
+    // Over the free dofs only (a sum, not a difference: the reactions can dominate).
+    std::vector<bool> is_constrained(r.size(), false);
     for (const auto c : constrained)
-      s -= r[c] * r[c];
-    return std::sqrt(std::max(s, 0.0));
+      is_constrained[c] = true;
+    double s = 0;
+    for (std::size_t i = 0; i < r.size(); ++i)
+      if (!is_constrained[i])
+        s += r[i] * r[i];
+    return std::sqrt(s);
   }
 
   QuasiStaticSolver::Report QuasiStaticSolver::solve(const Settings &settings)

@@ -1,0 +1,2 @@
+set(TEST_LIBRARIES softpack_lib)
+deal_ii_pickup_tests()

@@ -1,0 +1,183 @@
+// The implicit quasi-static solver on one grain in four walls (89 nodes, Q2): its tangent
+// against central differences of its residual, Newton's quadratic convergence on a small load
+// step, and the implicit single-grain curve against the explicit one up to P/E = 0.3.
+#include <softpack/app/commands.h>
+#include <softpack/quasistatic/quasistatic_solver.h>
+
+#include "../checks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <string>
+#include <vector>
+
+using namespace softpack;
+using softpack_tests::check;
+
+namespace
+{
+  std::vector<std::array<double, 3>> read_curve(const std::string &file)
+  {
+    std::ifstream                      in(file);
+    std::string                        header;
+    std::getline(in, header);
+    std::vector<std::array<double, 3>> rows;
+    double                             p, f, a;
+    char                               c;
+    while (in >> p >> c >> f >> c >> a)
+      rows.push_back({p, f, a});
+    return rows;
+  }
+
+  double interpolate(const std::vector<std::array<double, 3>> &rows, const double p, const int column)
+  {
+    for (std::size_t k = 1; k < rows.size(); ++k)
+      if (p <= rows[k][0])
+        return rows[k - 1][column] +
+               (rows[k][column] - rows[k - 1][column]) * (p - rows[k - 1][0]) / (rows[k][0] - rows[k - 1][0]);
+    return rows.back()[column];
+  }
+
+  void write_prm(const std::string &name, const std::string &solver)
+  {
+    std::ofstream(name + ".prm") << "include " << SOURCE_DIR << "/../../prm/single_grain.prm\n"
+                                 << "set Output directory = " << name << "\n"
+                                 << "subsection Soft bodies\n set Refinements = 1\n set Solver = " << solver << "\nend\n"
+                                 << "subsection Single grain\n set Final pressure over E = 0.3\n"
+                                 << " set Number of load steps = 10\nend\n"
+                                 << "subsection Output\n set Testing = true\nend\n";
+  }
+} // namespace
+
+int main()
+{
+  const double           E = 5e6, R = 0.0025, k_wall = 1e10 / (2 * R);
+  const NeoHookean       law(E, 0.495);
+  const SoftBodyTemplate shape(1, 2);
+  SoftBodies             grain(shape, law, 2500);
+  grain.add_body(0, 0, R);
+  QuasiStaticSolver solver(grain, k_wall);
+  solver.set_constrained_dofs(QuasiStaticSolver::symmetry_constraints(grain, 0));
+  std::printf("template: %zu nodes, %zu dofs, 3 constrained (centre x, y; +x axis node y)\n", shape.n_nodes(),
+              2 * shape.n_nodes());
+
+  // A compressed equilibrium: 4 % strain in two load steps from the undeformed disc.
+  QuasiStaticSolver::Settings settings;
+  for (const double s : {0.98, 0.98})
+    {
+      for (std::size_t i = 0; i < grain.n_nodes(); ++i)
+        grain.x[i] *= s, grain.y[i] *= s;
+      const double half = (solver.box.x_max == 1 ? R : solver.box.x_max) * s;
+      solver.box        = Domain{-half, half, -half, half};
+      const auto rep    = solver.solve(settings);
+      std::printf("load step to half width %.4f R: %s in %u Newton iterations\n", half / R,
+                  rep.converged ? "converged" : rep.failure.c_str(), rep.iterations);
+    }
+  dealii::Vector<double> r;
+  std::size_t            body;
+  solver.residual(r, body);
+  const auto  &wf          = solver.wall_forces();
+  const double force_scale = wf[0] + wf[1] + wf[2] + wf[3];
+  std::printf("P/E at 4 %% strain (mean wall force / L / E): %.4f\n", 0.25 * force_scale / solver.box.width() / E);
+  std::vector<double> x_eq, y_eq;
+
+  // 1. Tangent against central differences of the residual, at a state off equilibrium (the
+  // equilibrium plus a random displacement of 1e-3 R, walls active). With h the step and ℓ the
+  // smallest node distance, the truncation error is ~(h/ℓ)² and the round-off ~ε |r|/(h |K v|);
+  // at h = 1e-6 R, ℓ ≈ 0.1 R both are ~1e-10 relative: tolerance 1e-7 (unless a face point sits
+  // within h of a wall, where the penalty's kink would show as O(1)).
+  {
+    x_eq = grain.x, y_eq = grain.y;
+    std::mt19937                           rng(7);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (std::size_t i = 0; i < grain.n_nodes(); ++i)
+      grain.x[i] += 1e-3 * R * u(rng), grain.y[i] += 1e-3 * R * u(rng);
+    solver.assemble_tangent();
+    const double h = 1e-6 * R;
+    const auto   x0 = grain.x, y0 = grain.y;
+    double       worst = 0;
+    for (int direction = 0; direction < 4; ++direction)
+      {
+        dealii::Vector<double> v(2 * grain.n_nodes()), kv(2 * grain.n_nodes()), rp, rm;
+        for (auto &vi : v)
+          vi = u(rng);
+        for (std::size_t i = 0; i < grain.n_nodes(); ++i)
+          grain.x[i] = x0[i] + h * v[2 * i], grain.y[i] = y0[i] + h * v[2 * i + 1];
+        solver.residual(rp, body);
+        for (std::size_t i = 0; i < grain.n_nodes(); ++i)
+          grain.x[i] = x0[i] - h * v[2 * i], grain.y[i] = y0[i] - h * v[2 * i + 1];
+        solver.residual(rm, body);
+        solver.tangent().vmult(kv, v);
+        rp -= rm;
+        rp /= 2 * h;
+        rp -= kv;
+        worst = std::max(worst, rp.l2_norm() / kv.l2_norm());
+      }
+    grain.x = x0, grain.y = y0;
+    std::printf("tangent: max |dr/dx v (central differences) - K v| / |K v| over 4 directions: %s 1e-7\n",
+                worst < 1e-7 ? "below" : "ABOVE");
+    softpack_tests::n_failed += !(worst < 1e-7);
+  }
+
+  // 2. Quadratic convergence: back to equilibrium, then a load step of 0.2 % strain solved to
+  // 1e-12 of the force scale. Order p from successive residuals, log(r_k+1)/log(r_k) in units
+  // of the force scale, on the iterations above round-off (1e-11).
+  {
+    grain.x = x_eq, grain.y = y_eq;
+    const double s = 0.998;
+    for (std::size_t i = 0; i < grain.n_nodes(); ++i)
+      grain.x[i] *= s, grain.y[i] *= s;
+    const double half = solver.box.x_max * s;
+    solver.box        = Domain{-half, half, -half, half};
+    settings.tolerance = 1e-12;
+    const auto rep     = solver.solve(settings);
+    std::printf("small load step: residual / force scale per Newton iteration:");
+    const auto &n = rep.residual_norms;
+    for (const double x : n)
+      std::printf(" %.0e", x / force_scale);
+
+    std::printf("\n");
+    double worst_order = 10;
+    int    n_orders    = 0;
+    for (std::size_t k = 0; k + 1 < n.size(); ++k)
+      if (n[k + 1] / force_scale > 1e-11 && n[k] / force_scale < 1e-1)
+        {
+          const double order = std::log(n[k + 1] / force_scale) / std::log(n[k] / force_scale);
+          std::printf("  order log(r%zu)/log(r%zu) = %.1f\n", k + 1, k, order);
+          worst_order = std::min(worst_order, order);
+          ++n_orders;
+        }
+    std::printf("Newton: %s, %d order estimate(s), the smallest %s 1.8\n", n_orders > 0 ? "measured" : "NOT measured",
+                n_orders, worst_order >= 1.8 ? "above" : "BELOW");
+    softpack_tests::n_failed += !(n_orders > 0 && worst_order >= 1.8);
+  }
+
+  // 3. The single-grain curve, explicit against implicit, 89 nodes up to P/E = 0.3. The explicit
+  // run stops at rest with P steady to 1e-3 of P, so its φ may differ from the exact
+  // equilibrium by about (dφ/dP) 1e-3 P: the tolerance is twice that, dφ/dP the implicit secant.
+  {
+    write_prm("explicit", "explicit");
+    write_prm("implicit", "implicit");
+    softpack::run_command("explicit.prm");
+    softpack::run_command("implicit.prm");
+    const auto   ex = read_curve("explicit/single_grain.csv"), im = read_curve("implicit/single_grain.csv");
+    const double p_end = std::min({0.3, ex.back()[0], im.back()[0]});
+    double       worst_ratio = 0, worst_phi = 0, worst_area = 0;
+    for (std::size_t k = 1; k < ex.size() && ex[k][0] <= p_end; ++k)
+      {
+        const double p = ex[k][0], dp = 1e-3 * p;
+        const double slope = (interpolate(im, p + dp, 1) - interpolate(im, p - dp, 1)) / (2 * dp);
+        const double diff  = std::abs(ex[k][1] - interpolate(im, p, 1));
+        worst_ratio = std::max(worst_ratio, diff / (2 * slope * 1e-3 * p));
+        worst_phi   = std::max(worst_phi, diff);
+        worst_area  = std::max(worst_area, std::abs(ex[k][2] - interpolate(im, p, 2)));
+      }
+    std::printf("explicit vs implicit up to P/E = %.2f: max |dphi| %.1e, max |d(A/A0)| %.1e\n", p_end, worst_phi,
+                worst_area);
+    check("max |phi_explicit - phi_implicit| / (2 dphi/dP 1e-3 P)  (< 1)", std::min(worst_ratio, 1.0) , 0.5, 0.5);
+  }
+  return softpack_tests::report();
+}
