@@ -1,16 +1,23 @@
 #!/usr/bin/env bash
-# Single-grain curve φ(P/E) at several resolutions and element choices: error against the finest
-# run (Q2, 3 refinements, 1313 nodes) and wall time, on this machine, one run at a time.
+# Single-grain curve φ(P/E) at several resolutions, element choices and solvers: error against
+# the finest implicit run (Q2, 4 refinements, 5185 nodes, 160 load steps) and wall time, on this
+# machine, one run at a time. Config: degree refinements integration... solver load_steps.
 # Writes bench/results/single_grain_convergence.csv and doc/figures/single_grain.png.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 softpack="${SOFTPACK:-build/softpack}"
 work=bench/results/tmp/single_grain; mkdir -p "$work" bench/results doc/figures
-configs=("2 3 selective reduced" "2 1 selective reduced" "2 2 selective reduced"
-         "1 2 selective reduced" "1 3 selective reduced" "1 3 full" "2 2 full")
+configs=("2 4 selective reduced implicit 160" "2 3 selective reduced implicit 40"
+         "2 2 selective reduced implicit 40" "2 2 selective reduced implicit 160"
+         "2 1 selective reduced implicit 40" "1 3 selective reduced implicit 40"
+         "2 3 selective reduced explicit 40" "2 1 selective reduced explicit 40" "2 2 selective reduced explicit 40"
+         "1 2 selective reduced explicit 40" "1 3 selective reduced explicit 40" "1 3 full explicit 40"
+         "2 2 full explicit 40")
 for cfg in "${configs[@]}"; do
-  read -r degree refinements integration <<<"$cfg"
-  tag="q${degree}_r${refinements}_${integration// /_}"
+  read -r -a f <<<"$cfg"
+  n=${#f[@]}; degree=${f[0]}; refinements=${f[1]}; solver=${f[n-2]}; steps=${f[n-1]}
+  integration="${f[*]:2:n-4}"
+  tag="q${degree}_r${refinements}_${integration// /_}_${solver}"; [ "$steps" = 40 ] || tag="${tag}_n${steps}"
   cat > "$work/$tag.prm" <<PRM
 include $(pwd)/prm/single_grain.prm
 set Output directory = $work/$tag
@@ -18,6 +25,10 @@ subsection Soft bodies
   set Element degree = $degree
   set Refinements    = $refinements
   set Integration    = $integration
+  set Solver         = $solver
+end
+subsection Single grain
+  set Number of load steps = $steps
 end
 subsection Output
   set Testing = true
