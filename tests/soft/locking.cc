@@ -1,4 +1,5 @@
-// Volumetric locking at ν = 0.495: one grain compressed to P/E = 0.2 by four walls, at 337 nodes.
+// Volumetric locking at ν = 0.495: one grain compressed to P/E = 0.2 by four walls, at 337 nodes
+// (implicit solves: locking belongs to the discretisation, not to the time integration).
 // Plain bilinear elements with full integration are too stiff (a lower φ at the same P); the
 // same elements with selective reduced integration, and the quadratic elements, are not.
 #include <softpack/app/commands.h>
@@ -17,7 +18,7 @@ namespace
     const std::string prm = name + ".prm";
     std::ofstream(prm) << "include " << SOURCE_DIR << "/../../prm/single_grain.prm\n"
                        << "set Output directory = " << name << "\n"
-                       << "subsection Soft bodies\n set Refinements = " << refinements
+                       << "subsection Soft bodies\n set Solver = implicit\n set Refinements = " << refinements
                        << "\n set Element degree = " << degree << "\n set Integration = " << integration << "\nend\n"
                        << "subsection Single grain\n set Final pressure over E = 0.2\n set Number of load steps = 10\nend\n"
                        << "subsection Output\n set Testing = true\nend\n";
