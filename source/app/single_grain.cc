@@ -18,6 +18,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 namespace softpack
 {
@@ -124,7 +125,12 @@ namespace softpack
       std::cout << "softpack run: single grain, " << shape.n_nodes() << " nodes (" << shape.n_cells()
                 << " cells of degree " << p.soft_bodies.degree << ", " << shape.boundary_nodes.size()
                 << " on the boundary), "
-                << (implicit ? std::string("implicit Newton") : "dt = " + std::to_string(dt) + " s") << "\n";
+                << (implicit ? std::string("implicit Newton") : "dt = " + [&] {
+                     std::ostringstream t;
+                     t << dt;
+                     return t.str();
+                   }() + " s")
+                << "\n";
 
     // Displacement control: each load step shrinks the box by a strain increment, spread over
     // a ramp of steps (walls and nodes strained affinely about the centre), then holds the walls
