@@ -1,0 +1,641 @@
+#include <softpack/dynamics/mixture_solver.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace softpack
+{
+  namespace
+  {
+    using Clock = std::chrono::steady_clock;
+    double seconds_since(const Clock::time_point t0)
+    {
+      return std::chrono::duration<double>(Clock::now() - t0).count();
+    }
+
+    std::uint64_t pair_key(const std::uint32_t i, const std::uint32_t j)
+    {
+      return (std::uint64_t(i) << 32) | j;
+    }
+    std::uint64_t node_key(const std::size_t node, const int other)
+    {
+      return (std::uint64_t(1) << 63) | (std::uint64_t(node) << 24) | std::uint64_t(other + 8);
+    }
+
+    // Closest point of segment [a, b] to p: parameter s in [0, 1] and squared distance.
+    inline void closest_on_segment(double px, double py, double ax, double ay, double bx, double by,
+                                   double &s, double &d2)
+    {
+      const double ex = bx - ax, ey = by - ay, l2 = ex * ex + ey * ey;
+      s = l2 > 0 ? std::clamp(((px - ax) * ex + (py - ay) * ey) / l2, 0.0, 1.0) : 0.0;
+      const double qx = ax + s * ex - px, qy = ay + s * ey - py;
+      d2 = qx * qx + qy * qy;
+    }
+  } // namespace
+
+  // ---------------------------------------------------------------- broad phase
+
+  void BodyPairList::build(const std::vector<double> &x, const std::vector<double> &y,
+                           const std::vector<double> &r, const Domain &domain, const double skin)
+  {
+    const std::size_t n     = x.size();
+    const double      r_max = n ? *std::max_element(r.begin(), r.end()) : 0;
+    skin_length             = skin;
+    cutoff                  = 2 * r_max + skin;
+    const int    nx = std::max(1, static_cast<int>(domain.width() / cutoff));
+    const int    ny = std::max(1, static_cast<int>(domain.height() / cutoff));
+    const double hx = domain.width() / nx, hy = domain.height() / ny;
+    std::vector<int> cell(n);
+    std::vector<std::uint32_t> start(std::size_t(nx) * ny + 1, 0), members(n);
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        const int cx = std::clamp(static_cast<int>((x[i] - domain.x_min) / hx), 0, nx - 1);
+        const int cy = std::clamp(static_cast<int>((y[i] - domain.y_min) / hy), 0, ny - 1);
+        ++start[(cell[i] = cy * nx + cx) + 1];
+      }
+    for (std::size_t c = 1; c < start.size(); ++c)
+      start[c] += start[c - 1];
+    {
+      std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+      for (std::size_t i = 0; i < n; ++i)
+        members[fill[cell[i]]++] = i;
+    }
+    first.clear();
+    second.clear();
+    std::vector<std::uint32_t> candidates;
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        candidates.clear();
+        const int cx = cell[i] % nx, cy = cell[i] / nx;
+        for (int b = std::max(0, cy - 1); b <= std::min(ny - 1, cy + 1); ++b)
+          for (int a = std::max(0, cx - 1); a <= std::min(nx - 1, cx + 1); ++a)
+            for (std::uint32_t k = start[b * nx + a]; k < start[b * nx + a + 1]; ++k)
+              {
+                const std::uint32_t j = members[k];
+                if (j <= i)
+                  continue;
+                const double dx = x[j] - x[i], dy = y[j] - y[i], d = r[i] + r[j] + skin;
+                if (dx * dx + dy * dy < d * d)
+                  candidates.push_back(j);
+              }
+        std::sort(candidates.begin(), candidates.end());
+        for (const auto j : candidates)
+          {
+            first.push_back(i);
+            second.push_back(j);
+          }
+      }
+    x_ref = x, y_ref = y, r_ref = r;
+    affine_strain = 0;
+    ++builds;
+  }
+
+  bool BodyPairList::needs_rebuild(const std::vector<double> &x, const std::vector<double> &y,
+                                   const std::vector<double> &r) const
+  {
+    if (x_ref.size() != x.size())
+      return true;
+    double worst = 0;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      worst = std::max(worst, std::hypot(x[i] - x_ref[i], y[i] - y_ref[i]) + std::max(0.0, r[i] - r_ref[i]));
+    return 2 * worst + affine_strain * cutoff > skin_length;
+  }
+
+  void BodyPairList::apply_affine(const double s_x, const double s_y, const double c_x, const double c_y)
+  {
+    for (std::size_t i = 0; i < x_ref.size(); ++i)
+      {
+        x_ref[i] = c_x + (x_ref[i] - c_x) * s_x;
+        y_ref[i] = c_y + (y_ref[i] - c_y) * s_y;
+      }
+    affine_strain += std::max(std::abs(1 - s_x), std::abs(1 - s_y));
+  }
+
+  // ---------------------------------------------------------------- the solver
+
+  MixtureSolver::MixtureSolver(DiscSystem &d, SoftBodies &sb, std::vector<int> index, Domain &dom,
+                               const Settings &settings)
+    : discs(d)
+    , soft(sb)
+    , soft_index(std::move(index))
+    , domain(dom)
+    , s(settings)
+  {
+    body_of_soft.assign(soft.n_bodies(), 0);
+    for (std::size_t i = 0; i < soft_index.size(); ++i)
+      if (soft_index[i] >= 0)
+        body_of_soft[soft_index[i]] = i;
+    bound_x.assign(discs.size(), 0);
+    bound_y.assign(discs.size(), 0);
+    bound_r.assign(discs.size(), 0);
+  }
+
+  void MixtureSolver::update_soft_bodies()
+  {
+    const std::size_t nn = soft.shape().n_nodes();
+    for (std::size_t i = 0; i < discs.size(); ++i)
+      {
+        if (soft_index[i] < 0)
+          {
+            bound_x[i] = discs.x[i], bound_y[i] = discs.y[i], bound_r[i] = discs.radius[i];
+            continue;
+          }
+        const std::size_t o = soft.first_node(soft_index[i]);
+        double m = 0, mx = 0, my = 0, mvx = 0, mvy = 0;
+        for (std::size_t k = o; k < o + nn; ++k)
+          {
+            m += soft.mass[k];
+            mx += soft.mass[k] * soft.x[k];
+            my += soft.mass[k] * soft.y[k];
+            mvx += soft.mass[k] * soft.vx[k];
+            mvy += soft.mass[k] * soft.vy[k];
+          }
+        discs.x[i] = mx / m, discs.y[i] = my / m, discs.vx[i] = mvx / m, discs.vy[i] = mvy / m;
+        double r2 = 0;
+        for (const unsigned int k : soft.shape().boundary_nodes)
+          {
+            const double dx = soft.x[o + k] - discs.x[i], dy = soft.y[o + k] - discs.y[i];
+            r2 = std::max(r2, dx * dx + dy * dy);
+          }
+        bound_x[i] = discs.x[i], bound_y[i] = discs.y[i], bound_r[i] = std::sqrt(r2);
+      }
+  }
+
+  void MixtureSolver::initialise()
+  {
+    update_soft_bodies();
+    list.build(bound_x, bound_y, bound_r, domain, s.skin);
+    compute_forces();
+  }
+
+  void MixtureSolver::step(const double rate_x, const double rate_y)
+  {
+    const auto   t0   = Clock::now();
+    const double dt = s.time_step, half = 0.5 * dt;
+    const std::size_t n = discs.size(), nn = soft.n_nodes();
+    for (std::size_t i = 0; i < n; ++i)
+      if (soft_index[i] < 0)
+        {
+          discs.vx[i] += half * discs.fx[i] * discs.inv_mass[i];
+          discs.vy[i] += half * discs.fy[i] * discs.inv_mass[i];
+          discs.omega[i] += half * discs.torque[i] * discs.inv_inertia[i];
+          discs.x[i] += dt * discs.vx[i];
+          discs.y[i] += dt * discs.vy[i];
+          discs.theta[i] += dt * discs.omega[i];
+        }
+    for (std::size_t k = 0; k < nn; ++k)
+      {
+        soft.vx[k] += half * nfx[k] / soft.mass[k];
+        soft.vy[k] += half * nfy[k] / soft.mass[k];
+        soft.x[k] += dt * soft.vx[k];
+        soft.y[k] += dt * soft.vy[k];
+      }
+    if (rate_x != 0 || rate_y != 0)
+      {
+        const double sx = 1 - rate_x * dt, sy = 1 - rate_y * dt;
+        const double cx = domain.centre_x(), cy = domain.centre_y();
+        for (std::size_t i = 0; i < n; ++i)
+          if (soft_index[i] < 0)
+            {
+              discs.x[i] = cx + (discs.x[i] - cx) * sx;
+              discs.y[i] = cy + (discs.y[i] - cy) * sy;
+            }
+        for (std::size_t k = 0; k < nn; ++k)
+          {
+            soft.x[k] = cx + (soft.x[k] - cx) * sx;
+            soft.y[k] = cy + (soft.y[k] - cy) * sy;
+          }
+        domain.x_min = cx + (domain.x_min - cx) * sx;
+        domain.x_max = cx + (domain.x_max - cx) * sx;
+        domain.y_min = cy + (domain.y_min - cy) * sy;
+        domain.y_max = cy + (domain.y_max - cy) * sy;
+        list.apply_affine(sx, sy, cx, cy);
+      }
+    update_soft_bodies();
+    timers[3] += seconds_since(t0);
+
+    const auto t1 = Clock::now();
+    if (list.needs_rebuild(bound_x, bound_y, bound_r))
+      list.build(bound_x, bound_y, bound_r, domain, s.skin);
+    timers[0] += seconds_since(t1);
+
+    compute_forces();
+
+    const auto t2 = Clock::now();
+    for (std::size_t i = 0; i < n; ++i)
+      if (soft_index[i] < 0)
+        {
+          discs.vx[i] += half * discs.fx[i] * discs.inv_mass[i];
+          discs.vy[i] += half * discs.fy[i] * discs.inv_mass[i];
+          discs.omega[i] += half * discs.torque[i] * discs.inv_inertia[i];
+        }
+    for (std::size_t k = 0; k < nn; ++k)
+      {
+        soft.vx[k] += half * nfx[k] / soft.mass[k];
+        soft.vy[k] += half * nfy[k] / soft.mass[k];
+      }
+    update_soft_bodies(); // mean velocities after the kick
+    timers[3] += seconds_since(t2);
+  }
+
+  void MixtureSolver::node_against_disc(const std::size_t b, const std::size_t h, std::vector<Record> &rec,
+                                        double &, double &, bool &touched)
+  {
+    const std::size_t i = body_of_soft[b], o = soft.first_node(b);
+    const auto &      tpl = soft.shape();
+    const double      r = discs.radius[h], R = soft.radius[b];
+    const int         lo = std::min<int>(i, h), hi = std::max<int>(i, h);
+    for (std::size_t kb = 0; kb < tpl.boundary_nodes.size(); ++kb)
+      {
+        const std::size_t k = o + tpl.boundary_nodes[kb];
+        const double dx = soft.x[k] - discs.x[h], dy = soft.y[k] - discs.y[h], d2 = dx * dx + dy * dy;
+        if (d2 >= r * r)
+          continue;
+        const double d = std::sqrt(d2), nx = dx / d, ny = dy / d, tx = -ny, ty = nx;
+        const double overlap = r - d, a = r - 0.5 * overlap;
+        // Node velocity relative to the disc's surface point under it.
+        const double rvx = soft.vx[k] - (discs.vx[h] - discs.omega[h] * a * ny);
+        const double rvy = soft.vy[k] - (discs.vy[h] + discs.omega[h] * a * nx);
+        ContactLaw law = s.law;
+        law.normal_stiffness     = s.line_stiffness * R * tpl.boundary_tributary_length[kb];
+        law.tangential_stiffness = s.law.tangential_stiffness / s.law.normal_stiffness * law.normal_stiffness;
+        const double m_eff = soft.mass[k] * discs.mass[h] / (soft.mass[k] + discs.mass[h]);
+        const auto   key   = node_key(k, int(h));
+        double       xi    = 0;
+        if (const auto it = history.find(key); it != history.end())
+          xi = it->second;
+        const auto f = law.force(overlap, rvx * nx + rvy * ny, rvx * tx + rvy * ty, m_eff, s.time_step, xi);
+        new_history[key] = xi;
+        const double fx = f.normal * nx + f.tangential * tx, fy = f.normal * ny + f.tangential * ty;
+        nfx[k] += fx, nfy[k] += fy;
+        discs.fx[h] -= fx, discs.fy[h] -= fy;
+        discs.torque[h] += -a * f.tangential;
+        // Force by lo on hi: the force on the node is by the disc on the soft body.
+        const double sign = (int(i) == hi) ? 1 : -1;
+        rec.push_back({lo, hi, discs.x[h] + a * nx, discs.y[h] + a * ny, sign * fx, sign * fy, f.normal, overlap});
+        touched = true;
+      }
+  }
+
+  void MixtureSolver::nodes_against_segments(const std::size_t A, const std::size_t B, const double factor,
+                                             std::vector<Record> &rec, bool &touched)
+  {
+    // Nodes of soft body A against the boundary segments of soft body B.
+    const auto &tpl = soft.shape();
+    const std::size_t nb = tpl.boundary_nodes.size();
+    const std::size_t ia = body_of_soft[A], ib = body_of_soft[B];
+    const std::size_t oa = soft.first_node(A), ob = soft.first_node(B);
+    const int lo = std::min<int>(ia, ib), hi = std::max<int>(ia, ib);
+    const double reach_b = bound_r[ib] + 1e-3 * bound_r[ib], reach_a = bound_r[ia] + 1e-3 * bound_r[ia];
+    // Segments of B that reach into A's bounding circle.
+    thread_local std::vector<unsigned int> segments;
+    segments.clear();
+    for (std::size_t kb = 0; kb < nb; ++kb)
+      {
+        const std::size_t p = ob + tpl.boundary_nodes[kb], q = ob + tpl.boundary_nodes[(kb + 1) % nb];
+        double t, d2;
+        closest_on_segment(bound_x[ia], bound_y[ia], soft.x[p], soft.y[p], soft.x[q], soft.y[q], t, d2);
+        if (d2 < reach_a * reach_a)
+          segments.push_back(kb);
+      }
+    if (segments.empty())
+      return;
+    for (std::size_t ka = 0; ka < nb; ++ka)
+      {
+        const std::size_t k = oa + tpl.boundary_nodes[ka];
+        const double px = soft.x[k], py = soft.y[k];
+        if (std::hypot(px - bound_x[ib], py - bound_y[ib]) >= reach_b)
+          continue;
+        // Closest segment of B.
+        double best = std::numeric_limits<double>::max(), best_s = 0;
+        unsigned int best_seg = 0;
+        for (const unsigned int kb : segments)
+          {
+            const std::size_t p = ob + tpl.boundary_nodes[kb], q = ob + tpl.boundary_nodes[(kb + 1) % nb];
+            double t, d2;
+            closest_on_segment(px, py, soft.x[p], soft.y[p], soft.x[q], soft.y[q], t, d2);
+            if (d2 < best)
+              best = d2, best_s = t, best_seg = kb;
+          }
+        const std::size_t p = ob + tpl.boundary_nodes[best_seg], q = ob + tpl.boundary_nodes[(best_seg + 1) % nb];
+        const double ex = soft.x[q] - soft.x[p], ey = soft.y[q] - soft.y[p];
+        // B's boundary runs anticlockwise: its outward normal is (e_y, −e_x)/|e|.
+        const double gap = ((px - soft.x[p]) * ey - (py - soft.y[p]) * ex) / std::hypot(ex, ey);
+        if (gap >= 0)
+          continue;
+        const double qx = soft.x[p] + best_s * ex, qy = soft.y[p] + best_s * ey;
+        const double overlap = std::sqrt(best);
+        if (overlap <= 0 || overlap > 0.5 * bound_r[ib])
+          continue;
+        const double nx = (qx - px) / overlap, ny = (qy - py) / overlap, tx = -ny, ty = nx;
+        const double w0 = 1 - best_s, w1 = best_s;
+        const double rvx = soft.vx[k] - (w0 * soft.vx[p] + w1 * soft.vx[q]);
+        const double rvy = soft.vy[k] - (w0 * soft.vy[p] + w1 * soft.vy[q]);
+        ContactLaw law = s.law;
+        law.normal_stiffness = factor * s.line_stiffness * soft.radius[A] * tpl.boundary_tributary_length[ka];
+        law.tangential_stiffness = s.law.tangential_stiffness / s.law.normal_stiffness * law.normal_stiffness;
+        const double m_seg = w0 * soft.mass[p] + w1 * soft.mass[q];
+        const double m_eff = soft.mass[k] * m_seg / (soft.mass[k] + m_seg);
+        const auto   key   = node_key(k, int(ib));
+        double       xi    = 0;
+        if (const auto it = history.find(key); it != history.end())
+          xi = it->second;
+        const auto f = law.force(overlap, rvx * nx + rvy * ny, rvx * tx + rvy * ty, m_eff, s.time_step, xi);
+        new_history[key] = xi;
+        const double fx = f.normal * nx + f.tangential * tx, fy = f.normal * ny + f.tangential * ty;
+        nfx[k] += fx, nfy[k] += fy;
+        nfx[p] -= w0 * fx, nfy[p] -= w0 * fy;
+        nfx[q] -= w1 * fx, nfy[q] -= w1 * fy;
+        const double sign = (int(ia) == hi) ? 1 : -1; // the force on the node is by B on A
+        rec.push_back({lo, hi, 0.5 * (px + qx), 0.5 * (py + qy), sign * fx, sign * fy, f.normal, overlap});
+        touched = true;
+      }
+  }
+
+  void MixtureSolver::compute_forces()
+  {
+    const std::size_t n = discs.size();
+    const auto &      tpl = soft.shape();
+    const double      k_n = s.law.normal_stiffness;
+
+    // Soft internal forces, then damping of their nodes.
+    auto t0 = Clock::now();
+    min_j = soft.n_bodies() ? soft.internal_forces(nfx, nfy, min_j_body) : 1.0;
+    if (soft.n_bodies())
+      min_j_body = body_of_soft[min_j_body];
+    const std::size_t nn = tpl.n_nodes();
+    for (std::size_t b = 0; b < soft.n_bodies(); ++b)
+      {
+        const std::size_t i = body_of_soft[b], o = soft.first_node(b);
+        // Rigid motion: mean velocity and ω = Σ m r×v / Σ m r².
+        double L = 0, I = 0;
+        for (std::size_t k = o; k < o + nn; ++k)
+          {
+            const double rx = soft.x[k] - discs.x[i], ry = soft.y[k] - discs.y[i];
+            L += soft.mass[k] * (rx * (soft.vy[k] - discs.vy[i]) - ry * (soft.vx[k] - discs.vx[i]));
+            I += soft.mass[k] * (rx * rx + ry * ry);
+          }
+        const double w = I > 0 ? L / I : 0;
+        discs.omega[i] = w;
+        for (std::size_t k = o; k < o + nn; ++k)
+          {
+            const double rx = soft.x[k] - discs.x[i], ry = soft.y[k] - discs.y[i];
+            const double ux = soft.vx[k] - (discs.vx[i] - w * ry), uy = soft.vy[k] - (discs.vy[i] + w * rx);
+            nfx[k] -= soft.mass[k] * (s.mass_damping * soft.vx[k] + s.internal_damping * ux);
+            nfy[k] -= soft.mass[k] * (s.mass_damping * soft.vy[k] + s.internal_damping * uy);
+          }
+      }
+    timers[1] += std::chrono::duration<double>(Clock::now() - t0).count();
+
+    // Contacts between bodies, pair by pair in the list's order.
+    t0 = Clock::now();
+    for (std::size_t i = 0; i < n; ++i)
+      if (soft_index[i] < 0)
+        discs.fx[i] = discs.fy[i] = discs.torque[i] = 0;
+    records.clear();
+    new_history.clear();
+    double kxx = 0, kyy = 0;
+    const double e_star = s.soft_contact_modulus;
+    for (std::size_t p = 0; p < list.n_pairs(); ++p)
+      {
+        const std::uint32_t i = list.first[p], j = list.second[p];
+        const int si = soft_index[i], sj = soft_index[j];
+        const double dx = bound_x[j] - bound_x[i], dy = bound_y[j] - bound_y[i];
+        const double r_sum = bound_r[i] + bound_r[j], d2 = dx * dx + dy * dy;
+        if (d2 >= r_sum * r_sum)
+          continue;
+        if (si < 0 && sj < 0)
+          {
+            const double d = std::sqrt(d2), nx = dx / d, ny = dy / d, tx = -ny, ty = nx;
+            const double overlap = r_sum - d;
+            const double a_i = discs.radius[i] - 0.5 * overlap, a_j = discs.radius[j] - 0.5 * overlap;
+            const double spin = discs.omega[i] * a_i + discs.omega[j] * a_j;
+            const double rvx = discs.vx[j] - discs.vx[i] - spin * tx, rvy = discs.vy[j] - discs.vy[i] - spin * ty;
+            const double m_eff = discs.mass[i] * discs.mass[j] / (discs.mass[i] + discs.mass[j]);
+            const auto   key   = pair_key(i, j);
+            double       xi    = 0;
+            if (const auto it = history.find(key); it != history.end())
+              xi = it->second;
+            const auto f = s.law.force(overlap, rvx * nx + rvy * ny, rvx * tx + rvy * ty, m_eff, s.time_step, xi);
+            new_history[key] = xi;
+            const double fx = f.normal * nx + f.tangential * tx, fy = f.normal * ny + f.tangential * ty;
+            discs.fx[j] += fx, discs.fy[j] += fy, discs.fx[i] -= fx, discs.fy[i] -= fy;
+            discs.torque[i] += -a_i * f.tangential;
+            discs.torque[j] += -a_j * f.tangential;
+            if (f.normal > 0)
+              records.push_back({int(i), int(j), discs.x[i] + a_i * nx, discs.y[i] + a_i * ny, fx, fy, f.normal, overlap});
+            kxx += k_n * d2 * nx * nx * nx * nx;
+            kyy += k_n * d2 * ny * ny * ny * ny;
+            continue;
+          }
+        bool touched = false;
+        if (si >= 0 && sj >= 0)
+          {
+            nodes_against_segments(si, sj, 0.5, records, touched);
+            nodes_against_segments(sj, si, 0.5, records, touched);
+          }
+        else if (si >= 0)
+          node_against_disc(si, j, records, kxx, kyy, touched);
+        else
+          node_against_disc(sj, i, records, kxx, kyy, touched);
+        if (touched)
+          {
+            // The servo's stiffness estimate: k_n in series with E* per soft body of the pair.
+            const double k = 1 / (1 / k_n + ((si >= 0) + (sj >= 0)) / e_star);
+            const double nx = dx / std::sqrt(d2), ny = dy / std::sqrt(d2);
+            kxx += k * d2 * nx * nx * nx * nx;
+            kyy += k * d2 * ny * ny * ny * ny;
+          }
+      }
+    timers[0] += seconds_since(t0);
+
+    // Walls (frictionless) and the damping of the discs.
+    t0 = Clock::now();
+    std::array<double, 4> w{};
+    const double c_wall = 2 * s.law.damping_ratio * std::sqrt(k_n);
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        if (soft_index[i] >= 0)
+          continue;
+        const double r = discs.radius[i], c_i = c_wall * std::sqrt(discs.mass[i]);
+        auto wall = [&](int id, double overlap, double v_normal, double &f_out, double l, double nwx, double nwy) {
+          if (overlap <= 0)
+            return 0.0;
+          const double f = std::max(0.0, k_n * overlap - c_i * v_normal);
+          f_out += f;
+          (nwx != 0 ? kxx : kyy) += k_n * l * l;
+          if (f > 0)
+            {
+              const double a = r - 0.5 * overlap;
+              records.push_back({int(i), id, discs.x[i] - a * nwx, discs.y[i] - a * nwy, -f * nwx, -f * nwy, f, overlap});
+            }
+          return f;
+        };
+        discs.fx[i] += wall(wall_left, r - (discs.x[i] - domain.x_min), discs.vx[i], w[0], discs.x[i] - domain.x_min, 1, 0);
+        discs.fx[i] -= wall(wall_right, r - (domain.x_max - discs.x[i]), -discs.vx[i], w[1], domain.x_max - discs.x[i], -1, 0);
+        discs.fy[i] += wall(wall_bottom, r - (discs.y[i] - domain.y_min), discs.vy[i], w[2], discs.y[i] - domain.y_min, 0, 1);
+        discs.fy[i] -= wall(wall_top, r - (domain.y_max - discs.y[i]), -discs.vy[i], w[3], domain.y_max - discs.y[i], 0, -1);
+        discs.fx[i] -= s.mass_damping * discs.mass[i] * discs.vx[i];
+        discs.fy[i] -= s.mass_damping * discs.mass[i] * discs.vy[i];
+      }
+    timers[2] += seconds_since(t0);
+
+    t0 = Clock::now();
+    for (std::size_t b = 0; b < soft.n_bodies(); ++b)
+      {
+        const std::size_t i = body_of_soft[b], o = soft.first_node(b);
+        if (bound_x[i] - bound_r[i] > domain.x_min && bound_x[i] + bound_r[i] < domain.x_max &&
+            bound_y[i] - bound_r[i] > domain.y_min && bound_y[i] + bound_r[i] < domain.y_max)
+          continue;
+        std::array<bool, 4> touched{};
+        for (std::size_t kb = 0; kb < tpl.boundary_nodes.size(); ++kb)
+          {
+            const std::size_t k = o + tpl.boundary_nodes[kb];
+            const double kk = s.line_stiffness * soft.radius[b] * tpl.boundary_tributary_length[kb];
+            const double c  = 2 * s.law.damping_ratio * std::sqrt(kk * soft.mass[k]);
+            const double pen[4] = {domain.x_min - soft.x[k], soft.x[k] - domain.x_max, domain.y_min - soft.y[k],
+                                   soft.y[k] - domain.y_max};
+            const double vn[4] = {soft.vx[k], -soft.vx[k], soft.vy[k], -soft.vy[k]}; // along the inward normal
+            const double nwx[4] = {1, -1, 0, 0}, nwy[4] = {0, 0, 1, -1};
+            for (int wi = 0; wi < 4; ++wi)
+              if (pen[wi] > 0)
+                {
+                  const double f = std::max(0.0, kk * pen[wi] - c * vn[wi]);
+                  if (f <= 0)
+                    continue;
+                  nfx[k] += f * nwx[wi], nfy[k] += f * nwy[wi];
+                  w[wi] += f;
+                  touched[wi] = true;
+                  records.push_back({int(i), -1 - wi, soft.x[k] + 0.5 * pen[wi] * nwx[wi],
+                                     soft.y[k] + 0.5 * pen[wi] * nwy[wi], -f * nwx[wi], -f * nwy[wi], f, pen[wi]});
+                }
+          }
+        const double k_wall = 1 / (1 / k_n + 1 / e_star);
+        const double l[4] = {discs.x[i] - domain.x_min, domain.x_max - discs.x[i], discs.y[i] - domain.y_min,
+                             domain.y_max - discs.y[i]};
+        for (int wi = 0; wi < 4; ++wi)
+          if (touched[wi])
+            (wi < 2 ? kxx : kyy) += k_wall * l[wi] * l[wi];
+      }
+    timers[0] += seconds_since(t0);
+
+    history.swap(new_history);
+    wall_force = w;
+    stiffness  = {{kxx / domain.area(), kyy / domain.area()}};
+    last_node_contacts = records.size();
+  }
+
+  double MixtureSolver::wall_stress_xx() const
+  {
+    return 0.5 * (wall_force[0] + wall_force[1]) / domain.height();
+  }
+
+  double MixtureSolver::wall_stress_yy() const
+  {
+    return 0.5 * (wall_force[2] + wall_force[3]) / domain.width();
+  }
+
+  std::vector<double> MixtureSolver::kinetic_energies() const
+  {
+    std::vector<double> ke(discs.size(), 0.0);
+    const std::size_t nn = soft.shape().n_nodes();
+    for (std::size_t i = 0; i < discs.size(); ++i)
+      if (soft_index[i] < 0)
+        ke[i] = 0.5 * discs.mass[i] * (discs.vx[i] * discs.vx[i] + discs.vy[i] * discs.vy[i]) +
+                0.5 * discs.omega[i] * discs.omega[i] / discs.inv_inertia[i];
+      else
+        for (std::size_t k = soft.first_node(soft_index[i]), e = k + nn; k < e; ++k)
+          ke[i] += 0.5 * soft.mass[k] * (soft.vx[k] * soft.vx[k] + soft.vy[k] * soft.vy[k]);
+    return ke;
+  }
+
+  ContactNetwork MixtureSolver::network() const
+  {
+    ContactNetwork net;
+    net.domain = domain;
+    for (std::size_t i = 0; i < discs.size(); ++i)
+      {
+        const double area = soft_index[i] < 0 ? M_PI * discs.radius[i] * discs.radius[i] : soft.area(soft_index[i]);
+        net.bodies.push_back({discs.x[i], discs.y[i], area, bound_r[i], soft_index[i] >= 0});
+      }
+    // Records of one pair are contiguous, except those with walls: aggregate by (lo, hi).
+    std::vector<std::size_t> order(records.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+      order[k] = k;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      const auto &ra = records[a], &rb = records[b];
+      return ra.lo != rb.lo ? ra.lo < rb.lo : ra.hi < rb.hi;
+    });
+    for (std::size_t a = 0; a < order.size();)
+      {
+        const auto &r0 = records[order[a]];
+        double fx = 0, fy = 0, fn = 0, px = 0, py = 0, ov = 0;
+        std::size_t b = a;
+        for (; b < order.size() && records[order[b]].lo == r0.lo && records[order[b]].hi == r0.hi; ++b)
+          {
+            const auto &r = records[order[b]];
+            fx += r.fx, fy += r.fy, fn += r.fn;
+            px += r.fn * r.x, py += r.fn * r.y;
+            ov = std::max(ov, r.overlap);
+          }
+        a = b;
+        if (fn <= 0)
+          continue;
+        net.contacts.push_back({r0.lo, r0.hi, px / fn, py / fn, fx, fy, fn, ov});
+      }
+    return net;
+  }
+
+  std::vector<double> MixtureSolver::sphericities() const
+  {
+    std::vector<double> o(soft.n_bodies());
+    for (std::size_t b = 0; b < soft.n_bodies(); ++b)
+      {
+        const double l = soft.perimeter(b);
+        o[b] = 4 * M_PI * soft.area(b) / (l * l);
+      }
+    return o;
+  }
+
+  double MixtureSolver::max_interpenetration() const
+  {
+    const auto &tpl = soft.shape();
+    const std::size_t nb = tpl.boundary_nodes.size();
+    double worst = 0;
+    for (std::size_t b = 0; b < soft.n_bodies(); ++b)
+      for (std::size_t ka = 0; ka < nb; ++ka)
+        {
+          const std::size_t k = soft.first_node(b) + tpl.boundary_nodes[ka];
+          const double px = soft.x[k], py = soft.y[k];
+          for (std::size_t j = 0; j < discs.size(); ++j)
+            {
+              if (soft_index[j] == int(b))
+                continue;
+              if (soft_index[j] < 0)
+                {
+                  worst = std::max(worst, discs.radius[j] - std::hypot(px - discs.x[j], py - discs.y[j]));
+                  continue;
+                }
+              // Inside the other body's boundary polygon (crossing number)? Depth: distance to it.
+              const std::size_t o = soft.first_node(soft_index[j]);
+              bool   inside = false;
+              double d2_min = std::numeric_limits<double>::max();
+              for (std::size_t kb = 0; kb < nb; ++kb)
+                {
+                  const std::size_t p = o + tpl.boundary_nodes[kb], q = o + tpl.boundary_nodes[(kb + 1) % nb];
+                  const double ax = soft.x[p], ay = soft.y[p], bx = soft.x[q], by = soft.y[q];
+                  if ((ay > py) != (by > py) && px < ax + (py - ay) * (bx - ax) / (by - ay))
+                    inside = !inside;
+                  double t, d2;
+                  closest_on_segment(px, py, ax, ay, bx, by, t, d2);
+                  d2_min = std::min(d2_min, d2);
+                }
+              if (inside)
+                worst = std::max(worst, std::sqrt(d2_min));
+            }
+        }
+    return worst;
+  }
+} // namespace softpack
