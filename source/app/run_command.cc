@@ -74,6 +74,8 @@ namespace softpack
     parallel::set_thread_limit(p.n_threads);
     if (p.scene == "single grain")
       return run_single_grain(p);
+    if (p.particles.soft_fraction > 0 && std::lround(p.particles.soft_fraction * p.particles.n_particles) > 0)
+      return run_mixture_compression(p, prm_text, prm_file);
     return run_isotropic_compression(p, prm_text, prm_file);
   }
 

@@ -145,6 +145,11 @@ namespace softpack
     prm.declare_entry("Integration", "selective reduced", Selection("selective reduced|full"),
                       "selective reduced: the volumetric energy λ/2 (ln J)² with the reduced Gauss rule "
                       "(no locking at ν → 0.5); full: everything with the full rule (locks, kept to show it).");
+    prm.declare_entry("Internal damping ratio", "0.5", Double(0, 10),
+                      "In packings: damping ratio ζ, at the lowest shear mode ω₁ = √(G/ρ)/R of the smallest "
+                      "soft body, of a force −α_int m (v − v_rigid) on every node (α_int = 2ζω₁; v_rigid the "
+                      "body's rigid motion): it damps the deformation modes, all at the rate α_int/2, and "
+                      "not the motion of the body as a whole. In [0, 10].");
     prm.leave_subsection();
   }
 
@@ -155,6 +160,7 @@ namespace softpack
     degree        = prm.get_integer("Element degree");
     safety_factor = prm.get_double("Safety factor");
     selective_integration = prm.get("Integration") == "selective reduced";
+    internal_damping_ratio = prm.get_double("Internal damping ratio");
     prm.leave_subsection();
   }
 
@@ -342,12 +348,13 @@ namespace softpack
     require_positive(soft_bodies.safety_factor, "Soft bodies/Safety factor", file);
     require_positive(single_grain.final_pressure_over_e, "Single grain/Final pressure over E", file);
     require_positive(single_grain.equilibrium_tolerance, "Single grain/Equilibrium tolerance", file);
-    if (particles.soft_fraction > 0. && scene == "isotropic compression")
+    if (particles.soft_fraction > 0. && scene == "isotropic compression" && !compression.initial_state.empty())
       {
         std::ostringstream s;
         s << file << ": the entry 'Particles/Soft fraction' = " << particles.soft_fraction
-          << " asks for soft particles in a packing, which this version cannot simulate yet "
-             "(mixtures are being built; Scene = single grain runs one soft disc); allowed here: 0";
+          << " with 'Compression/Initial state' = '" << compression.initial_state
+          << "': a mixture cannot start from a saved state yet (restart of mixtures is not built); "
+             "allowed here: Soft fraction = 0, or an empty Initial state";
         throw InputError(s.str());
       }
     if (!compression.initial_state.empty() && !std::filesystem::exists(compression.initial_state))

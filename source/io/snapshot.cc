@@ -144,6 +144,32 @@ namespace softpack
                       const double       density,
                       const std::string &parameters)
   {
+    // Tangential springs that are loaded.
+    std::vector<unsigned int> hf, hs;
+    std::vector<double>       hx;
+    for (std::size_t p = 0; p < list.n_pairs(); ++p)
+      if (list.history[p] != 0)
+        {
+          hf.push_back(list.first[p]);
+          hs.push_back(list.second[p]);
+          hx.push_back(list.history[p]);
+        }
+    write_snapshot(path, d, domain, net, hf, hs, hx, time, step, density, parameters, SoftNodeState());
+  }
+
+  void write_snapshot(const std::string &path,
+                      const DiscSystem & d,
+                      const Domain &     domain,
+                      const ContactNetwork &net,
+                      const std::vector<std::uint32_t> &hf,
+                      const std::vector<std::uint32_t> &hs,
+                      const std::vector<double> &       hx,
+                      const double       time,
+                      const unsigned long step,
+                      const double       density,
+                      const std::string &parameters,
+                      const SoftNodeState &nodes)
+  {
     const std::string tmp = path + ".tmp";
     {
       dealii::HDF5::File file(tmp, dealii::HDF5::File::FileAccessMode::create);
@@ -193,20 +219,21 @@ namespace softpack
       write(contacts, "normal_force", fn);
       write(contacts, "overlap", ov);
 
-      // Tangential springs that are loaded.
       auto history = file.create_group("history");
-      std::vector<unsigned int> hf, hs;
-      std::vector<double>       hx;
-      for (std::size_t p = 0; p < list.n_pairs(); ++p)
-        if (list.history[p] != 0)
-          {
-            hf.push_back(list.first[p]);
-            hs.push_back(list.second[p]);
-            hx.push_back(list.history[p]);
-          }
       write(history, "first", hf);
       write(history, "second", hs);
       write(history, "xi", hx);
+
+      if (!nodes.body.empty())
+        {
+          auto g = file.create_group("soft_nodes");
+          write(g, "body", nodes.body);
+          write(g, "x", nodes.x);
+          write(g, "y", nodes.y);
+          write(g, "vx", nodes.vx);
+          write(g, "vy", nodes.vy);
+          write(g, "boundary", nodes.boundary);
+        }
     }
     std::filesystem::rename(tmp, path);
   }

@@ -53,6 +53,7 @@ namespace softpack
     unsigned int degree      = 2; // of the FE_Q elements
     double       safety_factor = 0.5; // Δt / (2/ω_max) for the soft bodies
     bool         selective_integration = true; // volumetric energy with the reduced rule
+    double       internal_damping_ratio = 0.5; // ζ of the lowest shear mode, damping of the deformation velocity (packings)
 
     static void declare_parameters(dealii::ParameterHandler &prm);
     void        parse_parameters(dealii::ParameterHandler &prm);

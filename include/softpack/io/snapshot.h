@@ -41,6 +41,33 @@ namespace softpack
                       double             density,
                       const std::string &parameters);
 
+  /** The nodes of the soft bodies of a mixture, for `final.h5` (group `soft_nodes`). */
+  struct SoftNodeState
+  {
+    std::vector<int>    body; // body id (as in `bodies`) of each node
+    std::vector<double> x, y, vx, vy;
+    std::vector<int>    boundary; // boundary node ids of one body's template, anticlockwise
+  };
+
+  /**
+   * The same for a mixture: bodies (soft ones by their mass centroid, mean velocity and reference
+   * radius; their deformed area in `area`), the aggregated contact network, the tangential
+   * springs of disc–disc pairs (the per-node springs are not saved: mixtures cannot restart yet),
+   * and the soft nodes.
+   */
+  void write_snapshot(const std::string &path,
+                      const DiscSystem & discs,
+                      const Domain &     domain,
+                      const ContactNetwork &network,
+                      const std::vector<std::uint32_t> &history_first,
+                      const std::vector<std::uint32_t> &history_second,
+                      const std::vector<double> &       history,
+                      double             time,
+                      unsigned long      step,
+                      double             density,
+                      const std::string &parameters,
+                      const SoftNodeState &nodes);
+
   /** Reads a snapshot; throws InputError if the file is missing or is not a softpack snapshot. */
   Snapshot read_snapshot(const std::string &path);
 } // namespace softpack
