@@ -299,12 +299,14 @@ namespace softpack
     std::printf("wall_stress_xx/sigma0: %.6f\nwall_stress_yy/sigma0: %.6f\n", solver.wall_stress_xx() / sigma0,
                 solver.wall_stress_yy() / sigma0);
     std::printf("mean_overlap/diameter/1e-4: %.6f\n", 1e4 * metrics.mean_overlap / p.particles.mean_diameter);
-    std::printf("no interpenetration beyond 1e-3 diameter: %s\n", penetration < 1e-3 ? "true" : "false");
+    // Penalty contacts overlap by ~1e-3 D̄ (mean ~5e-4 D̄ at 1 MPa); passing through would be O(D̄).
+    std::printf("no interpenetration beyond 1e-2 diameter: %s\n", penetration < 1e-2 ? "true" : "false");
+    std::printf("max_interpenetration/diameter/1e-3: %.6f\n", 1e3 * penetration);
     if (!testing)
-      std::printf("max interpenetration/diameter: %.3g\ninertial number: %.3g\nsteps: %lu\nsimulated time: %.6g s\n"
+      std::printf("inertial number: %.3g\nsteps: %lu\nsimulated time: %.6g s\n"
                   "wall time: %.1f s (contacts %.1f, soft forces %.1f, hard forces %.1f, integration %.1f)\n"
                   "output: %s/\n",
-                  penetration, max_rate * inertial_factor, step, time, wall, solver.timers[0], solver.timers[1],
+                  max_rate * inertial_factor, step, time, wall, solver.timers[0], solver.timers[1],
                   solver.timers[2], solver.timers[3], dir.c_str());
     return 0;
   }

@@ -243,39 +243,61 @@ namespace softpack
   void MixtureSolver::node_against_disc(const std::size_t b, const std::size_t h, std::vector<Record> &rec,
                                         double &, double &, bool &touched)
   {
+    // The boundary polygon of soft body b against the circle of disc h, integrated along each
+    // segment with a composite midpoint rule of `points_per_segment` points: a curved disc can
+    // bulge between two nodes, which a node-only check would not see.
+    constexpr unsigned int m = points_per_segment;
     const std::size_t i = body_of_soft[b], o = soft.first_node(b);
     const auto &      tpl = soft.shape();
-    const double      r = discs.radius[h], R = soft.radius[b];
+    const std::size_t nb = tpl.boundary_nodes.size();
+    const double      r = discs.radius[h];
     const int         lo = std::min<int>(i, h), hi = std::max<int>(i, h);
-    for (std::size_t kb = 0; kb < tpl.boundary_nodes.size(); ++kb)
+    const double      sign = (int(i) == hi) ? 1 : -1; // records: force by lo on hi
+    for (std::size_t kb = 0; kb < nb; ++kb)
       {
-        const std::size_t k = o + tpl.boundary_nodes[kb];
-        const double dx = soft.x[k] - discs.x[h], dy = soft.y[k] - discs.y[h], d2 = dx * dx + dy * dy;
+        const std::size_t ka = o + tpl.boundary_nodes[kb], kc = o + tpl.boundary_nodes[(kb + 1) % nb];
+        double t, d2;
+        closest_on_segment(discs.x[h], discs.y[h], soft.x[ka], soft.y[ka], soft.x[kc], soft.y[kc], t, d2);
         if (d2 >= r * r)
           continue;
-        const double d = std::sqrt(d2), nx = dx / d, ny = dy / d, tx = -ny, ty = nx;
-        const double overlap = r - d, a = r - 0.5 * overlap;
-        // Node velocity relative to the disc's surface point under it.
-        const double rvx = soft.vx[k] - (discs.vx[h] - discs.omega[h] * a * ny);
-        const double rvy = soft.vy[k] - (discs.vy[h] + discs.omega[h] * a * nx);
-        ContactLaw law = s.law;
-        law.normal_stiffness     = s.line_stiffness * R * tpl.boundary_tributary_length[kb];
-        law.tangential_stiffness = s.law.tangential_stiffness / s.law.normal_stiffness * law.normal_stiffness;
-        const double m_eff = soft.mass[k] * discs.mass[h] / (soft.mass[k] + discs.mass[h]);
-        const auto   key   = node_key(k, int(h));
-        double       xi    = 0;
-        if (const auto it = history.find(key); it != history.end())
-          xi = it->second;
-        const auto f = law.force(overlap, rvx * nx + rvy * ny, rvx * tx + rvy * ty, m_eff, s.time_step, xi);
-        new_history[key] = xi;
-        const double fx = f.normal * nx + f.tangential * tx, fy = f.normal * ny + f.tangential * ty;
-        nfx[k] += fx, nfy[k] += fy;
-        discs.fx[h] -= fx, discs.fy[h] -= fy;
-        discs.torque[h] += -a * f.tangential;
-        // Force by lo on hi: the force on the node is by the disc on the soft body.
-        const double sign = (int(i) == hi) ? 1 : -1;
-        rec.push_back({lo, hi, discs.x[h] + a * nx, discs.y[h] + a * ny, sign * fx, sign * fy, f.normal, overlap});
-        touched = true;
+        // Reference segment length: the stiffness per point is k_line ℓ_ref / m, so that a node's
+        // share of a flat contact is k_line times its tributary length, as at the walls.
+        const double l_ref = soft.radius[b] * std::hypot(tpl.reference_x[tpl.boundary_nodes[(kb + 1) % nb]] -
+                                                           tpl.reference_x[tpl.boundary_nodes[kb]],
+                                                         tpl.reference_y[tpl.boundary_nodes[(kb + 1) % nb]] -
+                                                           tpl.reference_y[tpl.boundary_nodes[kb]]);
+        for (unsigned int q = 0; q < m; ++q)
+          {
+            const double xi = (q + 0.5) / m, w0 = 1 - xi, w1 = xi;
+            const double px = w0 * soft.x[ka] + w1 * soft.x[kc], py = w0 * soft.y[ka] + w1 * soft.y[kc];
+            const double dx = px - discs.x[h], dy = py - discs.y[h], e2 = dx * dx + dy * dy;
+            if (e2 >= r * r)
+              continue;
+            const double d = std::sqrt(e2), nx = dx / d, ny = dy / d, tx = -ny, ty = nx;
+            const double overlap = r - d, a = r - 0.5 * overlap;
+            const double vx = w0 * soft.vx[ka] + w1 * soft.vx[kc], vy = w0 * soft.vy[ka] + w1 * soft.vy[kc];
+            // Velocity of the boundary point relative to the disc's surface point under it.
+            const double rvx = vx - (discs.vx[h] - discs.omega[h] * a * ny);
+            const double rvy = vy - (discs.vy[h] + discs.omega[h] * a * nx);
+            ContactLaw law = s.law;
+            law.normal_stiffness     = s.line_stiffness * l_ref / m;
+            law.tangential_stiffness = s.law.tangential_stiffness / s.law.normal_stiffness * law.normal_stiffness;
+            const double m_pt  = (w0 * soft.mass[ka] + w1 * soft.mass[kc]);
+            const double m_eff = m_pt * discs.mass[h] / (m_pt + discs.mass[h]);
+            const auto   key   = node_key(m * ka + q, int(h));
+            double       xi_t  = 0;
+            if (const auto it = history.find(key); it != history.end())
+              xi_t = it->second;
+            const auto f = law.force(overlap, rvx * nx + rvy * ny, rvx * tx + rvy * ty, m_eff, s.time_step, xi_t);
+            new_history[key] = xi_t;
+            const double fx = f.normal * nx + f.tangential * tx, fy = f.normal * ny + f.tangential * ty;
+            nfx[ka] += w0 * fx, nfy[ka] += w0 * fy;
+            nfx[kc] += w1 * fx, nfy[kc] += w1 * fy;
+            discs.fx[h] -= fx, discs.fy[h] -= fy;
+            discs.torque[h] += -a * f.tangential;
+            rec.push_back({lo, hi, discs.x[h] + a * nx, discs.y[h] + a * ny, sign * fx, sign * fy, f.normal, overlap});
+            touched = true;
+          }
       }
   }
 
@@ -616,6 +638,11 @@ namespace softpack
               if (soft_index[j] < 0)
                 {
                   worst = std::max(worst, discs.radius[j] - std::hypot(px - discs.x[j], py - discs.y[j]));
+                  // The disc bulging through the segment from this node to the next.
+                  const std::size_t q = soft.first_node(b) + tpl.boundary_nodes[(ka + 1) % nb];
+                  double t, d2;
+                  closest_on_segment(discs.x[j], discs.y[j], px, py, soft.x[q], soft.y[q], t, d2);
+                  worst = std::max(worst, discs.radius[j] - std::sqrt(d2));
                   continue;
                 }
               // Inside the other body's boundary polygon (crossing number)? Depth: distance to it.

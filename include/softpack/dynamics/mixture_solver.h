@@ -46,13 +46,16 @@ namespace softpack
    * SoftBodies, or -1 for a hard disc. For a soft body the DiscSystem holds its mass centroid,
    * mean velocity and reference radius (kept up to date after every step).
    *
-   * Contacts: hard–hard by the disc–disc law; soft–hard: each boundary node of the soft body
-   * against the disc's circle; soft–soft: the nodes of each body against the boundary segments
+   * Contacts: hard–hard by the disc–disc law; soft–soft: the nodes of each body against the boundary segments
    * of the other (two passes, each with half the penalty, so the pair's stiffness is that of one
-   * pass and neither body can push a node or a segment through the other); soft–wall: each
-   * boundary node against the wall. A node's penalty is k_n/D̄ per unit boundary length times its
-   * tributary length ℓ_i (half its two boundary segments), with Coulomb friction and a tangential
-   * spring ξ per (node, other body) carried from step to step.
+   * pass and neither body can push a node or a segment through the other); soft–disc: the
+   * boundary polygon against the circle, integrated along each segment (midpoint rule,
+   * points_per_segment points; the forces go to the segment's two nodes), so that the disc cannot
+   * bulge between two nodes; soft–wall: each boundary node against the wall (a straight wall
+   * cannot cross a polygon between its vertices). A node's penalty is k_n/D̄ per unit boundary
+   * length times its tributary length ℓ_i (half its two boundary segments; for the disc, the same
+   * spread over the segment's points), with Coulomb friction and a tangential spring ξ per
+   * (node or segment point, other body) carried from step to step.
    *
    * Damping: −α m v on every disc and node (Rayleigh α), the contact dashpots (restitution), and
    * on the nodes of each soft body −α_int m (v − v_rigid), v_rigid the body's rigid motion
@@ -100,7 +103,8 @@ namespace softpack
 
     /**
      * Deepest penetration of a soft boundary node into any other body (a disc, or the boundary
-     * polygon of another soft body), checked against every other body: the no-pass-through check.
+     * polygon of another soft body), and of a disc through a soft boundary segment, checked
+     * against every other body (no broad phase): the no-pass-through check.
      */
     double max_interpenetration() const;
 
@@ -109,6 +113,9 @@ namespace softpack
 
     const BodyPairList &pairs() const { return list; }
     unsigned long n_node_contacts() const { return last_node_contacts; }
+
+    /** Points of the midpoint rule along each boundary segment for soft–disc contacts. */
+    static constexpr unsigned int points_per_segment = 8;
 
     /** Wall-clock seconds spent in: contacts, soft internal forces, hard walls+damping, integration. */
     std::array<double, 4> timers{};
