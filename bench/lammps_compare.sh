@@ -229,7 +229,7 @@ if [ "$SKIP_LAMMPS" != 1 ]; then
 fi
 
 # ------------------------------------------------------------------------ JSON
-LVER=$("$LMP" -h 2>/dev/null | sed -n 's/^Large-scale.*- \(.*\)$/\1/p' | head -1 || true)
+LVER=$("$LMP" -h 2>/dev/null | sed -n 's/^Large-scale.*Simulator - //p' | head -1 || true)
 $PY - "$J/meta.json" <<PYEOF
 import json, os, platform, sys, time
 meta = {"date": time.strftime("%Y-%m-%dT%H:%M:%S%z"), "host": platform.node(), "cpus": os.cpu_count(),
