@@ -327,8 +327,10 @@ namespace softpack
     prm.declare_entry("Scene", "isotropic compression", Selection("isotropic compression|single grain"),
                       "isotropic compression: a packing from a gas to jammed (SPEC §2); single grain: "
                       "one soft disc compressed by four walls (SPEC §7), writes single_grain.csv.");
-    prm.declare_entry("Number of threads", "0", Integer(0, 1024),
-                      "Threads of the step loop (0: all cores). Results do not depend on it.");
+    prm.declare_entry("Number of threads", "1", Integer(0, 1024),
+                      "Threads of the step loop (0: all cores). Results do not depend on it. Default 1: "
+                      "at N = 5000 hard discs two threads were measured slower than one on the 2-core "
+                      "machine (doc/performance.md).");
     ParticleParameters::declare_parameters(prm);
     ContactParameters::declare_parameters(prm);
     SoftMaterialParameters::declare_parameters(prm);

@@ -142,7 +142,7 @@ namespace softpack
   {
     std::string  output_directory = "output";
     std::string  scene            = "isotropic compression"; // or "single grain"
-    unsigned int n_threads        = 0; // 0: all cores
+    unsigned int n_threads        = 1; // 0: all cores
 
     ParticleParameters        particles;
     ContactParameters         contact;
