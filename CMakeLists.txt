@@ -15,6 +15,7 @@ list(REMOVE_ITEM SOFTPACK_SOURCES ${CMAKE_SOURCE_DIR}/source/main.cc)
 add_library(softpack_lib SHARED ${SOFTPACK_SOURCES})
 set_target_properties(softpack_lib PROPERTIES OUTPUT_NAME softpack)
 target_include_directories(softpack_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_compile_definitions(softpack_lib PRIVATE SOFTPACK_SCRIPTS_DIR="${CMAKE_SOURCE_DIR}/scripts")
 deal_ii_setup_target(softpack_lib)
 
 add_executable(softpack ${CMAKE_SOURCE_DIR}/source/main.cc)

@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -26,7 +27,7 @@ namespace softpack
       "usage: softpack analyse SNAPSHOT.h5 [options]\n"
       "       softpack analyse --particles P.csv --contacts C.csv [--periodic LX,LY [--origin X0,Y0]]\n"
       "                        [--box XMIN,XMAX,YMIN,YMAX] [options]\n"
-      "options: -o DIR (default: beside the input), --force-threshold T (× mean normal force, default 0)";
+      "options: -o DIR (default: beside the input), --force-threshold T (× mean normal force, default 0), --no-figures";
 
     std::vector<double> numbers(const std::string &option, const std::string &text, const std::size_t n)
     {
@@ -91,6 +92,7 @@ namespace softpack
     CellNetworkOptions    options;
     std::optional<Domain> box;
     bool                  origin_given = false;
+    bool                  figures      = true;
     std::vector<double>   origin{0, 0};
     for (std::size_t a = 0; a < args.size(); ++a)
       {
@@ -127,6 +129,8 @@ namespace softpack
               throw InputError("--box: XMIN,XMAX,YMIN,YMAX must have XMAX > XMIN and YMAX > YMIN");
             box = Domain{v[0], v[1], v[2], v[3]};
           }
+        else if (arg == "--no-figures")
+          figures = false;
         else if (arg == "--force-threshold")
           {
             options.relative_force_threshold = numbers(arg, value(), 1)[0];
@@ -280,6 +284,19 @@ namespace softpack
     std::printf("  %-34s %.4f  [%.4f, %.4f]\n", "Weibull v (h-hat)", weibull.v, weibull.v_low, weibull.v_high);
     std::printf("  %-34s %.4f\n", "co-axiality S", st.coaxiality);
     std::printf("wrote %s/analysis.json, cells.csv, quadrons.csv, orientation_joint_pdf.csv\n", out_dir.c_str());
+    std::fflush(stdout);
+    if (figures)
+      {
+        // The figures come from the project's matplotlib script (Debian's python3 and matplotlib,
+        // installed by scripts/setup.sh); without them the analysis stands and says so.
+        const std::string script = std::string(SOFTPACK_SCRIPTS_DIR) + "/plot_analysis.py";
+        const std::string command = "/usr/bin/python3 '" + script + "' '" + out_dir + "' > /dev/null 2>&1";
+        if (std::filesystem::exists(script) && std::system(command.c_str()) == 0)
+          std::printf("figures: %s/cell_order_distribution.png, quadron_pdf.png, h_hat_pdf.png, "
+                      "orientation_joint_pdf.png\n", out_dir.c_str());
+        else
+          std::printf("figures: not drawn (needs /usr/bin/python3 with matplotlib and %s)\n", script.c_str());
+      }
     return 0;
   }
 } // namespace softpack

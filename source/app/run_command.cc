@@ -304,7 +304,10 @@ namespace softpack
       {
         char threshold[32];
         std::snprintf(threshold, sizeof threshold, "%.17g", p.analysis.force_threshold);
-        return analyse_command({dir + "/final.h5", "-o", dir, "--force-threshold", threshold});
+        std::vector<std::string> args{dir + "/final.h5", "-o", dir, "--force-threshold", threshold};
+        if (testing)
+          args.push_back("--no-figures");
+        return analyse_command(args);
       }
     return 0;
   }
