@@ -308,6 +308,6 @@ namespace softpack
                   "output: %s/\n",
                   max_rate * inertial_factor, step, time, wall, solver.timers[0], solver.timers[1],
                   solver.timers[2], solver.timers[3], dir.c_str());
-    return 0;
+    return end_of_run_analysis(p, dir, jammed);
   }
 } // namespace softpack

@@ -299,17 +299,20 @@ namespace softpack
     if (!testing)
       std::printf("steps: %lu\nsimulated time: %.6g s\nwall time: %.1f s\noutput: %s/\n", step, time,
                   progress.elapsed(), dir.c_str());
+    return end_of_run_analysis(p, dir, jammed);
+  }
+
+  int end_of_run_analysis(const Parameters &p, const std::string &dir, const bool jammed)
+  {
     std::fflush(stdout);
-    if (p.analysis.enabled && jammed)
-      {
-        char threshold[32];
-        std::snprintf(threshold, sizeof threshold, "%.17g", p.analysis.force_threshold);
-        std::vector<std::string> args{dir + "/final.h5", "-o", dir, "--force-threshold", threshold};
-        if (testing)
-          args.push_back("--no-figures");
-        return analyse_command(args);
-      }
-    return 0;
+    if (!p.analysis.enabled || !jammed)
+      return 0;
+    char threshold[32];
+    std::snprintf(threshold, sizeof threshold, "%.17g", p.analysis.force_threshold);
+    std::vector<std::string> args{dir + "/final.h5", "-o", dir, "--force-threshold", threshold};
+    if (p.output.testing)
+      args.push_back("--no-figures");
+    return analyse_command(args);
   }
 
   int validate_command(const std::string &prm_file)
