@@ -38,7 +38,6 @@ namespace softpack
     // Wall penalty per unit boundary length: k_n / D̄, so that a flat contact one diameter wide
     // has the disc contact's stiffness k_n (doc/theory.md). Integrated along the boundary faces.
     const double k_wall = p.contact.normal_modulus / p.particles.mean_diameter;
-    const auto  &faces  = shape.boundary_faces;
     double       omega2_wall = 0;
     for (std::size_t i = 0; i < shape.n_nodes(); ++i)
       omega2_wall = std::max(omega2_wall, k_wall * shape.boundary_node_length[i] * R / grain.mass[i]);
@@ -70,42 +69,8 @@ namespace softpack
         abort_run("soft body " + std::to_string(body) + " has an inverted element (J = " +
                          std::to_string(min_j) + " <= 0): lower Single grain/Final pressure over E, "
                          "refine the template, or reduce Soft bodies/Safety factor");
-      wall_force     = {0, 0, 0, 0};
-      penalty_energy = 0;
-      const unsigned int m = faces.nodes_per_face;
-      for (unsigned int f = 0; f < faces.n_faces; ++f)
-        for (unsigned int q = 0; q < faces.n_points; ++q)
-          {
-            const std::size_t fq = f * faces.n_points + q;
-            double px = 0, py = 0, tx = 0, ty = 0;
-            for (unsigned int a = 0; a < m; ++a)
-              {
-                const unsigned int i = faces.nodes[f * m + a];
-                px += faces.value[fq * m + a] * grain.x[i];
-                py += faces.value[fq * m + a] * grain.y[i];
-                tx += faces.derivative[fq * m + a] * grain.x[i];
-                ty += faces.derivative[fq * m + a] * grain.y[i];
-              }
-            // Current length element: |dx/ds| ds (the radius cancels).
-            const double ds = std::hypot(tx, ty) * faces.weight[fq];
-            const double d[4] = {box.x_min - px, px - box.x_max, box.y_min - py, py - box.y_max};
-            for (unsigned int w = 0; w < 4; ++w)
-              if (d[w] > 0)
-                {
-                  const double f_line = k_wall * d[w] * ds;
-                  wall_force[w] += f_line;
-                  penalty_energy += 0.5 * f_line * d[w];
-                  for (unsigned int a = 0; a < m; ++a)
-                    {
-                      const unsigned int i = faces.nodes[f * m + a];
-                      const double       share = faces.value[fq * m + a] * f_line;
-                      if (w < 2)
-                        fx[i] += (w == 0 ? share : -share);
-                      else
-                        fy[i] += (w == 2 ? share : -share);
-                    }
-                }
-          }
+      wall_force     = {{0, 0, 0, 0}};
+      penalty_energy = grain.add_wall_penalty(box, k_wall, fx, fy, wall_force);
       for (std::size_t i = 0; i < n; ++i)
         {
           fx[i] -= alpha * grain.mass[i] * grain.vx[i];

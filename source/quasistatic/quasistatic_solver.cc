@@ -69,41 +69,7 @@ namespace softpack
     const double min_j = bodies.internal_forces(fx, fy, worst_body);
     r.reinit(2 * bodies.n_nodes());
     wall_force = {0, 0, 0, 0};
-    const auto        &faces = bodies.shape().boundary_faces;
-    const unsigned int m     = faces.nodes_per_face;
-    for (std::size_t body = 0; body < bodies.n_bodies(); ++body)
-      {
-        const std::size_t offset = bodies.first_node(body);
-        for (unsigned int f = 0; f < faces.n_faces; ++f)
-          for (unsigned int q = 0; q < faces.n_points; ++q)
-            {
-              const std::size_t fq = f * faces.n_points + q;
-              double            px = 0, py = 0, tx = 0, ty = 0;
-              for (unsigned int a = 0; a < m; ++a)
-                {
-                  const std::size_t i = offset + faces.nodes[f * m + a];
-                  px += faces.value[fq * m + a] * bodies.x[i];
-                  py += faces.value[fq * m + a] * bodies.y[i];
-                  tx += faces.derivative[fq * m + a] * bodies.x[i];
-                  ty += faces.derivative[fq * m + a] * bodies.y[i];
-                }
-              const double ds   = std::hypot(tx, ty) * faces.weight[fq];
-              const double d[4] = {box.x_min - px, px - box.x_max, box.y_min - py, py - box.y_max};
-              for (unsigned int w = 0; w < 4; ++w)
-                if (d[w] > 0)
-                  {
-                    const double f_line = k_wall * d[w] * ds;
-                    wall_force[w] += f_line;
-                    for (unsigned int a = 0; a < m; ++a)
-                      {
-                        const std::size_t i     = offset + faces.nodes[f * m + a];
-                        const double      share = faces.value[fq * m + a] * f_line;
-                        fx[i] += share * push_x[w];
-                        fy[i] += share * push_y[w];
-                      }
-                  }
-            }
-      }
+    bodies.add_wall_penalty(box, k_wall, fx, fy, wall_force);
     for (std::size_t i = 0; i < bodies.n_nodes(); ++i)
       r[2 * i] = -fx[i], r[2 * i + 1] = -fy[i];
     return min_j;

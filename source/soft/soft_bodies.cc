@@ -105,6 +105,51 @@ namespace softpack
     return min_j;
   }
 
+  double SoftBodies::add_wall_penalty(const Domain &box, const double k_wall, std::vector<double> &fx,
+                                      std::vector<double> &fy, std::array<double, 4> &wall_force) const
+  {
+    constexpr double   push_x[4] = {1, -1, 0, 0}, push_y[4] = {0, 0, 1, -1}; // inward wall normals
+    const auto        &faces     = tpl.boundary_faces;
+    const unsigned int m         = faces.nodes_per_face;
+    double             energy    = 0;
+    for (std::size_t body = 0; body < n_bodies(); ++body)
+      {
+        const std::size_t offset = first_node(body);
+        for (unsigned int f = 0; f < faces.n_faces; ++f)
+          for (unsigned int q = 0; q < faces.n_points; ++q)
+            {
+              const std::size_t fq = f * faces.n_points + q;
+              double            px = 0, py = 0, tx = 0, ty = 0;
+              for (unsigned int a = 0; a < m; ++a)
+                {
+                  const std::size_t i = offset + faces.nodes[f * m + a];
+                  px += faces.value[fq * m + a] * x[i];
+                  py += faces.value[fq * m + a] * y[i];
+                  tx += faces.derivative[fq * m + a] * x[i];
+                  ty += faces.derivative[fq * m + a] * y[i];
+                }
+              // Current length element: |dx/ds| ds (the radius cancels).
+              const double ds   = std::hypot(tx, ty) * faces.weight[fq];
+              const double d[4] = {box.x_min - px, px - box.x_max, box.y_min - py, py - box.y_max};
+              for (unsigned int w = 0; w < 4; ++w)
+                if (d[w] > 0)
+                  {
+                    const double f_line = k_wall * d[w] * ds;
+                    wall_force[w] += f_line;
+                    energy += 0.5 * f_line * d[w];
+                    for (unsigned int a = 0; a < m; ++a)
+                      {
+                        const std::size_t i     = offset + faces.nodes[f * m + a];
+                        const double      share = faces.value[fq * m + a] * f_line;
+                        fx[i] += share * push_x[w];
+                        fy[i] += share * push_y[w];
+                      }
+                  }
+            }
+      }
+    return energy;
+  }
+
   double SoftBodies::strain_energy() const
   {
     // W = G/2 (tr C − 2 − 2 ln J) on the full rule + λ/2 (ln J)² on the volumetric rule.
@@ -147,7 +192,6 @@ namespace softpack
   {
     const unsigned int n_shape = tpl.nodes_per_cell();
     const std::size_t  offset  = first_node(b);
-    const double       r       = radius[b];
     double             a_sum   = 0;
     for (std::size_t c = 0; c < tpl.n_cells(); ++c)
       for (unsigned int q = 0; q < tpl.full.n_points; ++q)

@@ -1,7 +1,10 @@
 #pragma once
 
 #include <softpack/material/neo_hookean.h>
+#include <softpack/scene/domain.h>
 #include <softpack/soft/soft_body_template.h>
+
+#include <array>
 
 #include <cstddef>
 #include <vector>
@@ -37,6 +40,16 @@ namespace softpack
      * writes the body it was in to @p body_of_min_j (an inverted element has J ≤ 0).
      */
     double internal_forces(std::vector<double> &fx, std::vector<double> &fy, std::size_t &body_of_min_j) const;
+
+    /**
+     * Adds the penalty of four rigid frictionless walls to f: k_wall (force per unit boundary
+     * length per unit overlap) times the overlap, integrated along every body's boundary faces
+     * with the current length element and spread to the face's nodes by the shape functions.
+     * Adds each wall's total force (left, right, bottom, top) to @p wall_force and returns the
+     * penalty energy ½ Σ f d.
+     */
+    double add_wall_penalty(const Domain &box, double k_wall, std::vector<double> &fx, std::vector<double> &fy,
+                            std::array<double, 4> &wall_force) const;
 
     /** The discrete strain energy whose gradient internal_forces() returns. */
     double strain_energy() const;
