@@ -109,6 +109,24 @@ namespace softpack
     unsigned int        level = 0, cutbacks = 0;
     forces();
 
+    // An equilibrium reached: one row of the curve, the new fallback state, the next strain
+    // increment from the secant stiffness (within [1e-4, 0.02]), a progress line.
+    auto record_equilibrium = [&](const std::string &line_tail) {
+      strain         = 1 - box.width() / (2 * R);
+      const double a = grain.area(0), pn = pressure();
+      curve.row({pn / E, a / box.area(), a / area0});
+      good_x = grain.x, good_y = grain.y;
+      if (pn > last_p)
+        increment = std::clamp(std::min(dp, p_final - pn + 1e-6 * dp) * (strain - last_strain) / (pn - last_p), 1e-4, 0.02);
+      last_p = pn, last_strain = strain;
+      if (progress.due())
+        {
+          char line[160];
+          std::snprintf(line, sizeof line, "load step %u  P/E %.4f  phi %.5f", level, pn / E, a / box.area());
+          progress.print(line + line_tail, progress.elapsed() / std::max(1e-9, pn) * (p_final - pn));
+        }
+    };
+
     // Implicit: the same load steps (the same secant rule for the increment), each solved to
     // equilibrium by Newton from the affinely scaled last equilibrium; a step that fails is cut
     // in half from the last equilibrium.
@@ -140,20 +158,7 @@ namespace softpack
             box = solver.box;
             wall_force = solver.wall_forces();
             total_steps += report.iterations;
-            strain = 1 - box.width() / (2 * R);
-            const double a = grain.area(0), pn = pressure();
-            curve.row({pn / E, a / box.area(), a / area0});
-            good_x = grain.x, good_y = grain.y;
-            if (pn > last_p)
-              increment = std::clamp(std::min(dp, p_final - pn + 1e-6 * dp) * (strain - last_strain) / (pn - last_p), 1e-4, 0.02);
-            last_p = pn, last_strain = strain;
-            if (progress.due())
-              {
-                char line[160];
-                std::snprintf(line, sizeof line, "load step %u  P/E %.4f  phi %.5f  Newton %u", level, pn / E,
-                              a / box.area(), report.iterations);
-                progress.print(line, progress.elapsed() / std::max(1e-9, pn) * (p_final - pn));
-              }
+            record_equilibrium("  Newton " + std::to_string(report.iterations));
           }
       }
 
@@ -218,20 +223,7 @@ namespace softpack
         if (!settled)
           abort_run("load step " + std::to_string(level) + " did not come to rest in Maximum number of steps = " +
                            std::to_string(max_steps_per_load) + " (kinetic energy " + std::to_string(ke) + " J/m)");
-        strain = 1 - box.width() / (2 * R);
-        const double a = grain.area(0), pn = pressure();
-        curve.row({pn / E, a / box.area(), a / area0});
-        good_x = grain.x, good_y = grain.y;
-        // Next increment from the secant stiffness, within [1e-4, 0.02].
-        if (pn > last_p)
-          increment = std::clamp(std::min(dp, p_final - pn + 1e-6 * dp) * (strain - last_strain) / (pn - last_p), 1e-4, 0.02);
-        last_p = pn, last_strain = strain;
-        if (progress.due())
-          {
-            char line[160];
-            std::snprintf(line, sizeof line, "load step %u  P/E %.4f  phi %.5f", level, pn / E, a / box.area());
-            progress.print(line, progress.elapsed() / std::max(1e-9, pn) * (p_final - pn));
-          }
+        record_equilibrium("");
       }
 
     const double a = grain.area(0), perimeter = grain.perimeter(0);
