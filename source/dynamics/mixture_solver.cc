@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 namespace softpack
 {
@@ -133,13 +134,17 @@ namespace softpack
     bound_x.assign(discs.size(), 0);
     bound_y.assign(discs.size(), 0);
     bound_r.assign(discs.size(), 0);
+    const auto &tpl = soft.shape();
+    for (std::size_t kb = 0, nb = tpl.boundary_nodes.size(); kb < nb; ++kb)
+      segment_length.push_back(std::hypot(tpl.reference_x[tpl.boundary_nodes[(kb + 1) % nb]] - tpl.reference_x[tpl.boundary_nodes[kb]],
+                                          tpl.reference_y[tpl.boundary_nodes[(kb + 1) % nb]] - tpl.reference_y[tpl.boundary_nodes[kb]]));
   }
 
   namespace
   {
     // Work per chunk of the parallel loops: enough to pay for a task, a fixed size so that
     // results do not depend on the number of threads.
-    constexpr std::size_t body_chunk = 16, node_chunk = 2048;
+    constexpr std::size_t body_chunk = 16, node_chunk = 2048, pair_chunk = 128;
   } // namespace
 
   void MixtureSolver::update_soft_bodies()
@@ -179,7 +184,9 @@ namespace softpack
   void MixtureSolver::initialise()
   {
     update_soft_bodies();
-    list.build(bound_x, bound_y, bound_r, domain, s.skin);
+    springs.clear();
+    spring_begin.assign(1, 0);
+    rebuild_pairs();
     compute_forces();
   }
 
@@ -235,7 +242,7 @@ namespace softpack
 
     const auto t1 = Clock::now();
     if (list.needs_rebuild(bound_x, bound_y, bound_r))
-      list.build(bound_x, bound_y, bound_r, domain, s.skin);
+      rebuild_pairs();
     timers[0] += seconds_since(t1);
 
     compute_forces();
@@ -267,19 +274,32 @@ namespace softpack
     return law;
   }
 
-  ContactLaw::Force MixtureSolver::spring_contact(const std::uint64_t key, const ContactLaw &law, const double overlap,
-                                                  const double vn, const double vt, const double m_eff)
+  ContactLaw::Force MixtureSolver::spring_contact(ContactChunk &c, const std::uint64_t key, const ContactLaw &law,
+                                                  const double overlap, const double vn, const double vt,
+                                                  const double m_eff) const
   {
+    // The pair's springs come in about the order of the last step: search on from the last
+    // one found, then from the pair's first.
     double xi = 0;
-    if (const auto it = history.find(key); it != history.end())
-      xi = it->second;
-    const auto f     = law.force(overlap, vn, vt, m_eff, s.time_step, xi);
-    new_history[key] = xi;
+    for (std::size_t k = c.cursor; k < c.last_end; ++k)
+      if (springs[k].key == key)
+        {
+          xi = springs[k].xi, c.cursor = k + 1;
+          goto found;
+        }
+    for (std::size_t k = c.last_begin; k < c.cursor; ++k)
+      if (springs[k].key == key)
+        {
+          xi = springs[k].xi, c.cursor = k + 1;
+          break;
+        }
+  found:
+    const auto f = law.force(overlap, vn, vt, m_eff, s.time_step, xi);
+    c.springs.push_back({key, xi});
     return f;
   }
 
-  void MixtureSolver::node_against_disc(const std::size_t b, const std::size_t h, std::vector<Record> &rec,
-                                        double &, double &, bool &touched)
+  void MixtureSolver::node_against_disc(const std::size_t b, const std::size_t h, ContactChunk &c) const
   {
     // The boundary polygon of soft body b against the circle of disc h, integrated along each
     // segment with a composite midpoint rule of `points_per_segment` points: a curved disc can
@@ -294,16 +314,21 @@ namespace softpack
     for (std::size_t kb = 0; kb < nb; ++kb)
       {
         const std::size_t ka = o + tpl.boundary_nodes[kb], kc = o + tpl.boundary_nodes[(kb + 1) % nb];
+        // Cheap rejection first: every point of a segment of length L lies within L/2 of an end,
+        // so none is within r of the centre if min(d_a, d_c) ≥ r + L/2, which holds when
+        // min(d_a², d_c²) ≥ 1.5 r² + 0.75 L² (as r L ≤ (r² + L²)/2); no root, no division.
+        const double ax = soft.x[ka] - discs.x[h], ay = soft.y[ka] - discs.y[h];
+        const double cx = soft.x[kc] - discs.x[h], cy = soft.y[kc] - discs.y[h];
+        const double lx = cx - ax, ly = cy - ay;
+        if (std::min(ax * ax + ay * ay, cx * cx + cy * cy) >= 1.5 * r * r + 0.75 * (lx * lx + ly * ly))
+          continue;
         double t, d2;
         closest_on_segment(discs.x[h], discs.y[h], soft.x[ka], soft.y[ka], soft.x[kc], soft.y[kc], t, d2);
         if (d2 >= r * r)
           continue;
         // Reference segment length: the stiffness per point is k_line ℓ_ref / m, so that a node's
         // share of a flat contact is k_line times its tributary length, as at the walls.
-        const double l_ref = soft.radius[b] * std::hypot(tpl.reference_x[tpl.boundary_nodes[(kb + 1) % nb]] -
-                                                           tpl.reference_x[tpl.boundary_nodes[kb]],
-                                                         tpl.reference_y[tpl.boundary_nodes[(kb + 1) % nb]] -
-                                                           tpl.reference_y[tpl.boundary_nodes[kb]]);
+        const double l_ref = soft.radius[b] * segment_length[kb];
         for (unsigned int q = 0; q < m; ++q)
           {
             const double xi = (q + 0.5) / m, w0 = 1 - xi, w1 = xi;
@@ -319,21 +344,20 @@ namespace softpack
             const double rvy = vy - (discs.vy[h] + discs.omega[h] * a * nx);
             const double m_pt  = (w0 * soft.mass[ka] + w1 * soft.mass[kc]);
             const double m_eff = m_pt * discs.mass[h] / (m_pt + discs.mass[h]);
-            const auto   f = spring_contact(node_key(m * ka + q, int(h)), law_with_stiffness(s.line_stiffness * l_ref / m),
+            const auto   f = spring_contact(c, node_key(m * ka + q, int(h)), law_with_stiffness(s.line_stiffness * l_ref / m),
                                           overlap, rvx * nx + rvy * ny, rvx * tx + rvy * ty, m_eff);
             const double fx = f.normal * nx + f.tangential * tx, fy = f.normal * ny + f.tangential * ty;
-            nfx[ka] += w0 * fx, nfy[ka] += w0 * fy;
-            nfx[kc] += w1 * fx, nfy[kc] += w1 * fy;
-            discs.fx[h] -= fx, discs.fy[h] -= fy;
-            discs.torque[h] += -a * f.tangential;
-            rec.push_back({lo, hi, discs.x[h] + a * nx, discs.y[h] + a * ny, sign * fx, sign * fy, f.normal, overlap});
-            touched = true;
+            c.node_forces.push_back({std::uint32_t(ka), w0 * fx, w0 * fy});
+            c.node_forces.push_back({std::uint32_t(kc), w1 * fx, w1 * fy});
+            c.disc_forces.push_back({std::uint32_t(h), -fx, -fy, -a * f.tangential});
+            c.records.push_back({lo, hi, discs.x[h] + a * nx, discs.y[h] + a * ny, sign * fx, sign * fy, f.normal, overlap});
+            c.touched = true;
           }
       }
   }
 
   void MixtureSolver::nodes_against_segments(const std::size_t A, const std::size_t B, const double factor,
-                                             std::vector<Record> &rec, bool &touched)
+                                             ContactChunk &c) const
   {
     // Nodes of soft body A against the boundary segments of soft body B.
     const auto &tpl = soft.shape();
@@ -359,7 +383,7 @@ namespace softpack
       {
         const std::size_t k = oa + tpl.boundary_nodes[ka];
         const double px = soft.x[k], py = soft.y[k];
-        if (std::hypot(px - bound_x[ib], py - bound_y[ib]) >= reach_b)
+        if ((px - bound_x[ib]) * (px - bound_x[ib]) + (py - bound_y[ib]) * (py - bound_y[ib]) >= reach_b * reach_b)
           continue;
         // Closest segment of B.
         double best = std::numeric_limits<double>::max(), best_s = 0;
@@ -374,9 +398,9 @@ namespace softpack
           }
         const std::size_t p = ob + tpl.boundary_nodes[best_seg], q = ob + tpl.boundary_nodes[(best_seg + 1) % nb];
         const double ex = soft.x[q] - soft.x[p], ey = soft.y[q] - soft.y[p];
-        // B's boundary runs anticlockwise: its outward normal is (e_y, −e_x)/|e|.
-        const double gap = ((px - soft.x[p]) * ey - (py - soft.y[p]) * ex) / std::hypot(ex, ey);
-        if (gap >= 0)
+        // B's boundary runs anticlockwise: its outward normal is (e_y, −e_x)/|e|; only the sign
+        // of the gap matters.
+        if ((px - soft.x[p]) * ey - (py - soft.y[p]) * ex >= 0)
           continue;
         const double qx = soft.x[p] + best_s * ex, qy = soft.y[p] + best_s * ey;
         const double overlap = std::sqrt(best);
@@ -389,17 +413,117 @@ namespace softpack
         const double m_seg = w0 * soft.mass[p] + w1 * soft.mass[q];
         const double m_eff = soft.mass[k] * m_seg / (soft.mass[k] + m_seg);
         const auto   f     = spring_contact(
-          node_key(k, int(ib)),
+          c, node_key(k, int(ib)),
           law_with_stiffness(factor * s.line_stiffness * soft.radius[A] * tpl.boundary_tributary_length[ka]), overlap,
           rvx * nx + rvy * ny, rvx * tx + rvy * ty, m_eff);
         const double fx = f.normal * nx + f.tangential * tx, fy = f.normal * ny + f.tangential * ty;
-        nfx[k] += fx, nfy[k] += fy;
-        nfx[p] -= w0 * fx, nfy[p] -= w0 * fy;
-        nfx[q] -= w1 * fx, nfy[q] -= w1 * fy;
+        c.node_forces.push_back({std::uint32_t(k), fx, fy});
+        c.node_forces.push_back({std::uint32_t(p), -(w0 * fx), -(w0 * fy)});
+        c.node_forces.push_back({std::uint32_t(q), -(w1 * fx), -(w1 * fy)});
         const double sign = (int(ia) == hi) ? 1 : -1; // the force on the node is by B on A
-        rec.push_back({lo, hi, 0.5 * (px + qx), 0.5 * (py + qy), sign * fx, sign * fy, f.normal, overlap});
-        touched = true;
+        c.records.push_back({lo, hi, 0.5 * (px + qx), 0.5 * (py + qy), sign * fx, sign * fy, f.normal, overlap});
+        c.touched = true;
       }
+  }
+
+  void MixtureSolver::ContactChunk::clear()
+  {
+    node_forces.clear();
+    disc_forces.clear();
+    stiffness_xx.clear();
+    stiffness_yy.clear();
+    records.clear();
+    springs.clear();
+    springs_end.clear();
+  }
+
+  void MixtureSolver::evaluate_pairs(const std::size_t begin, const std::size_t end, ContactChunk &c) const
+  {
+    const double k_n = s.law.normal_stiffness, e_star = s.soft_contact_modulus;
+    for (std::size_t p = begin; p < end; ++p)
+      {
+        c.last_begin = c.cursor = spring_begin[p];
+        c.last_end   = spring_begin[p + 1];
+        c.touched    = false;
+        const std::uint32_t i = list.first[p], j = list.second[p];
+        const int si = soft_index[i], sj = soft_index[j];
+        const double dx = bound_x[j] - bound_x[i], dy = bound_y[j] - bound_y[i];
+        const double r_sum = bound_r[i] + bound_r[j], d2 = dx * dx + dy * dy;
+        if (d2 < r_sum * r_sum)
+          {
+            if (si < 0 && sj < 0)
+              {
+                const double d = std::sqrt(d2), nx = dx / d, ny = dy / d, tx = -ny, ty = nx;
+                const double overlap = r_sum - d;
+                const double a_i = discs.radius[i] - 0.5 * overlap, a_j = discs.radius[j] - 0.5 * overlap;
+                const double spin = discs.omega[i] * a_i + discs.omega[j] * a_j;
+                const double rvx = discs.vx[j] - discs.vx[i] - spin * tx, rvy = discs.vy[j] - discs.vy[i] - spin * ty;
+                const double m_eff = discs.mass[i] * discs.mass[j] / (discs.mass[i] + discs.mass[j]);
+                const auto   f =
+                  spring_contact(c, pair_key(i, j), s.law, overlap, rvx * nx + rvy * ny, rvx * tx + rvy * ty, m_eff);
+                const double fx = f.normal * nx + f.tangential * tx, fy = f.normal * ny + f.tangential * ty;
+                c.disc_forces.push_back({j, fx, fy, -a_j * f.tangential});
+                c.disc_forces.push_back({i, -fx, -fy, -a_i * f.tangential});
+                if (f.normal > 0)
+                  c.records.push_back(
+                    {int(i), int(j), discs.x[i] + a_i * nx, discs.y[i] + a_i * ny, fx, fy, f.normal, overlap});
+                c.stiffness_xx.push_back(k_n * d2 * nx * nx * nx * nx);
+                c.stiffness_yy.push_back(k_n * d2 * ny * ny * ny * ny);
+              }
+            else
+              {
+                if (si >= 0 && sj >= 0)
+                  {
+                    nodes_against_segments(si, sj, 0.5, c);
+                    nodes_against_segments(sj, si, 0.5, c);
+                  }
+                else if (si >= 0)
+                  node_against_disc(si, j, c);
+                else
+                  node_against_disc(sj, i, c);
+                if (c.touched)
+                  {
+                    // The servo's stiffness estimate: k_n in series with E* per soft body of the pair.
+                    const double k  = 1 / (1 / k_n + ((si >= 0) + (sj >= 0)) / e_star);
+                    const double nx = dx / std::sqrt(d2), ny = dy / std::sqrt(d2);
+                    c.stiffness_xx.push_back(k * d2 * nx * nx * nx * nx);
+                    c.stiffness_yy.push_back(k * d2 * ny * ny * ny * ny);
+                  }
+              }
+          }
+        c.springs_end.push_back(c.springs.size());
+      }
+  }
+
+  void MixtureSolver::rebuild_pairs()
+  {
+    // Both lists are sorted by (first, second): walk them side by side and carry each staying
+    // pair's springs over (a pair that leaves the list is not in contact: it has none).
+    const auto old_first = list.first, old_second = list.second;
+    list.build(bound_x, bound_y, bound_r, domain, s.skin);
+    std::vector<Spring>        carried;
+    std::vector<std::uint32_t> begin{0};
+    std::size_t                q = 0;
+    for (std::size_t p = 0; p < list.n_pairs(); ++p)
+      {
+        const auto key = std::make_pair(list.first[p], list.second[p]);
+        while (q < old_first.size() && std::make_pair(old_first[q], old_second[q]) < key)
+          ++q;
+        if (q < old_first.size() && std::make_pair(old_first[q], old_second[q]) == key && q + 1 < spring_begin.size())
+          carried.insert(carried.end(), springs.begin() + spring_begin[q], springs.begin() + spring_begin[q + 1]);
+        begin.push_back(carried.size());
+      }
+    springs.swap(carried);
+    spring_begin.swap(begin);
+  }
+
+  std::vector<std::pair<std::uint64_t, double>> MixtureSolver::histories() const
+  {
+    std::vector<std::pair<std::uint64_t, double>> h;
+    h.reserve(springs.size());
+    for (const auto &sp : springs)
+      h.emplace_back(sp.key, sp.xi);
+    return h;
   }
 
   void MixtureSolver::compute_forces()
@@ -439,60 +563,38 @@ namespace softpack
     });
     timers[1] += std::chrono::duration<double>(Clock::now() - t0).count();
 
-    // Contacts between bodies, pair by pair in the list's order.
+    // Contacts between bodies: chunks of pairs in parallel, then what each chunk adds applied
+    // chunk after chunk (the serial order of every sum, so the same bits on any thread count).
     t0 = Clock::now();
     for (std::size_t i = 0; i < n; ++i)
       if (soft_index[i] < 0)
         discs.fx[i] = discs.fy[i] = discs.torque[i] = 0;
+    const std::size_t n_chunks = parallel::n_chunks(list.n_pairs(), pair_chunk);
+    if (chunks.size() < n_chunks)
+      chunks.resize(n_chunks);
+    parallel::for_each_chunk(list.n_pairs(), pair_chunk, [&](const std::size_t c, const std::size_t begin, const std::size_t end) {
+      chunks[c].clear();
+      evaluate_pairs(begin, end, chunks[c]);
+    });
     records.clear();
-    new_history.clear();
+    springs.clear();
+    spring_begin.assign(1, 0);
     double kxx = 0, kyy = 0;
     const double e_star = s.soft_contact_modulus;
-    for (std::size_t p = 0; p < list.n_pairs(); ++p)
+    for (std::size_t c = 0; c < n_chunks; ++c)
       {
-        const std::uint32_t i = list.first[p], j = list.second[p];
-        const int si = soft_index[i], sj = soft_index[j];
-        const double dx = bound_x[j] - bound_x[i], dy = bound_y[j] - bound_y[i];
-        const double r_sum = bound_r[i] + bound_r[j], d2 = dx * dx + dy * dy;
-        if (d2 >= r_sum * r_sum)
-          continue;
-        if (si < 0 && sj < 0)
-          {
-            const double d = std::sqrt(d2), nx = dx / d, ny = dy / d, tx = -ny, ty = nx;
-            const double overlap = r_sum - d;
-            const double a_i = discs.radius[i] - 0.5 * overlap, a_j = discs.radius[j] - 0.5 * overlap;
-            const double spin = discs.omega[i] * a_i + discs.omega[j] * a_j;
-            const double rvx = discs.vx[j] - discs.vx[i] - spin * tx, rvy = discs.vy[j] - discs.vy[i] - spin * ty;
-            const double m_eff = discs.mass[i] * discs.mass[j] / (discs.mass[i] + discs.mass[j]);
-            const auto   f = spring_contact(pair_key(i, j), s.law, overlap, rvx * nx + rvy * ny, rvx * tx + rvy * ty, m_eff);
-            const double fx = f.normal * nx + f.tangential * tx, fy = f.normal * ny + f.tangential * ty;
-            discs.fx[j] += fx, discs.fy[j] += fy, discs.fx[i] -= fx, discs.fy[i] -= fy;
-            discs.torque[i] += -a_i * f.tangential;
-            discs.torque[j] += -a_j * f.tangential;
-            if (f.normal > 0)
-              records.push_back({int(i), int(j), discs.x[i] + a_i * nx, discs.y[i] + a_i * ny, fx, fy, f.normal, overlap});
-            kxx += k_n * d2 * nx * nx * nx * nx;
-            kyy += k_n * d2 * ny * ny * ny * ny;
-            continue;
-          }
-        bool touched = false;
-        if (si >= 0 && sj >= 0)
-          {
-            nodes_against_segments(si, sj, 0.5, records, touched);
-            nodes_against_segments(sj, si, 0.5, records, touched);
-          }
-        else if (si >= 0)
-          node_against_disc(si, j, records, kxx, kyy, touched);
-        else
-          node_against_disc(sj, i, records, kxx, kyy, touched);
-        if (touched)
-          {
-            // The servo's stiffness estimate: k_n in series with E* per soft body of the pair.
-            const double k = 1 / (1 / k_n + ((si >= 0) + (sj >= 0)) / e_star);
-            const double nx = dx / std::sqrt(d2), ny = dy / std::sqrt(d2);
-            kxx += k * d2 * nx * nx * nx * nx;
-            kyy += k * d2 * ny * ny * ny * ny;
-          }
+        const ContactChunk &ch = chunks[c];
+        for (const auto &f : ch.node_forces)
+          nfx[f.node] += f.fx, nfy[f.node] += f.fy;
+        for (const auto &f : ch.disc_forces)
+          discs.fx[f.disc] += f.fx, discs.fy[f.disc] += f.fy, discs.torque[f.disc] += f.torque;
+        for (std::size_t k = 0; k < ch.stiffness_xx.size(); ++k)
+          kxx += ch.stiffness_xx[k], kyy += ch.stiffness_yy[k];
+        records.insert(records.end(), ch.records.begin(), ch.records.end());
+        const std::uint32_t offset = springs.size();
+        springs.insert(springs.end(), ch.springs.begin(), ch.springs.end());
+        for (const auto e : ch.springs_end)
+          spring_begin.push_back(offset + e);
       }
     timers[0] += seconds_since(t0);
 
@@ -566,7 +668,6 @@ namespace softpack
       }
     timers[0] += seconds_since(t0);
 
-    history.swap(new_history);
     wall_force = w;
     stiffness  = {{kxx / domain.area(), kyy / domain.area()}};
     last_node_contacts = records.size();
@@ -728,12 +829,12 @@ namespace softpack
     c.put("mixture/bound_y", bound_y);
     c.put("mixture/bound_r", bound_r);
     list.save(c, "mixture/list/");
-    // Tangential springs, by key (the map's order is not that of the file).
-    std::vector<std::pair<std::uint64_t, double>> springs(history.begin(), history.end());
-    std::sort(springs.begin(), springs.end());
+    // Tangential springs, by key (the file does not depend on how they are held in memory).
+    auto sorted = histories();
+    std::sort(sorted.begin(), sorted.end());
     std::vector<std::int64_t> keys;
     std::vector<double>       xi;
-    for (const auto &[key, value] : springs)
+    for (const auto &[key, value] : sorted)
       {
         keys.push_back(static_cast<std::int64_t>(key));
         xi.push_back(value);
@@ -787,9 +888,40 @@ namespace softpack
     list.load(c, "mixture/list/");
     const auto  keys = c.get_integers<std::int64_t>("mixture/history_key");
     const auto &xi   = c.get_reals("mixture/history_xi");
-    history.clear();
+    // Back into pair order: a key names its two bodies (pair_key, node_key).
+    const std::size_t nn_body = soft.shape().n_nodes();
+    std::vector<std::tuple<std::uint32_t, std::uint32_t, Spring>> by_pair;
     for (std::size_t k = 0; k < keys.size(); ++k)
-      history[static_cast<std::uint64_t>(keys[k])] = xi.at(k);
+      {
+        const auto key = static_cast<std::uint64_t>(keys[k]);
+        std::uint32_t a, b;
+        if (!(key >> 63))
+          a = std::uint32_t(key >> 32), b = std::uint32_t(key & 0xffffffffu);
+        else
+          {
+            const std::size_t node = (key >> 24) & ((std::uint64_t(1) << 39) - 1);
+            b = std::uint32_t((key & 0xffffff) - 8);
+            // Against a disc the node field is a segment point, m·(first node) + q.
+            const std::size_t k_node = soft_index.at(b) < 0 ? node / points_per_segment : node;
+            a = std::uint32_t(body_of_soft.at(k_node / nn_body));
+          }
+        by_pair.emplace_back(std::min(a, b), std::max(a, b), Spring{key, xi.at(k)});
+      }
+    std::stable_sort(by_pair.begin(), by_pair.end(), [](const auto &u, const auto &v) {
+      return std::tie(std::get<0>(u), std::get<1>(u)) < std::tie(std::get<0>(v), std::get<1>(v));
+    });
+    springs.clear();
+    spring_begin.assign(1, 0);
+    std::size_t e = 0;
+    for (std::size_t p = 0; p < list.n_pairs(); ++p)
+      {
+        const auto pair = std::make_pair(list.first[p], list.second[p]);
+        while (e < by_pair.size() && std::make_pair(std::get<0>(by_pair[e]), std::get<1>(by_pair[e])) < pair)
+          ++e; // not in the list: not in contact
+        for (; e < by_pair.size() && std::make_pair(std::get<0>(by_pair[e]), std::get<1>(by_pair[e])) == pair; ++e)
+          springs.push_back(std::get<2>(by_pair[e]));
+        spring_begin.push_back(springs.size());
+      }
     const auto lo = c.get_integers<int>("mixture/records/lo"), hi = c.get_integers<int>("mixture/records/hi");
     const char *names[6] = {"x", "y", "fx", "fy", "fn", "overlap"};
     const std::vector<double> *r[6];

@@ -9,7 +9,6 @@
 #include <array>
 #include <cstdint>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 namespace softpack
@@ -123,8 +122,8 @@ namespace softpack
      */
     double max_interpenetration() const;
 
-    /** Tangential springs (key, ξ) for a snapshot. */
-    const std::unordered_map<std::uint64_t, double> &histories() const { return history; }
+    /** Tangential springs (key, ξ) of the last step's contacts, grouped by body pair. */
+    std::vector<std::pair<std::uint64_t, double>> histories() const;
 
     const BodyPairList &pairs() const { return list; }
     unsigned long n_node_contacts() const { return last_node_contacts; }
@@ -142,17 +141,46 @@ namespace softpack
       double x, y, fx, fy, fn, overlap;
     };
 
+    struct Spring // the tangential spring ξ of one contact point, carried from step to step
+    {
+      std::uint64_t key;
+      double        xi;
+    };
+
+    /**
+     * What the contacts of one chunk of body pairs add, in the order the serial loop would add
+     * it: applied chunk after chunk once the chunks are done, so that every force sum gets its
+     * terms in the same order on any number of threads (the same bits).
+     */
+    struct ContactChunk
+    {
+      struct NodeForce { std::uint32_t node; double fx, fy; };
+      struct DiscForce { std::uint32_t disc; double fx, fy, torque; };
+      std::vector<NodeForce> node_forces;
+      std::vector<DiscForce> disc_forces;
+      std::vector<double>    stiffness_xx, stiffness_yy; // terms of the servo's estimate
+      std::vector<Record>    records;
+      std::vector<Spring>    springs;      // this step's springs, pair after pair
+      std::vector<std::uint32_t> springs_end; // per pair of the chunk: end of its springs
+      // The pair being evaluated: its springs of the last step, and where the search resumes.
+      std::size_t last_begin = 0, last_end = 0, cursor = 0;
+      bool        touched = false;
+      void clear();
+    };
+
     void update_soft_bodies(); // centroids, mean velocities, bounding radii
     void compute_forces();
-    void node_against_disc(std::size_t soft_body, std::size_t disc, std::vector<Record> &rec,
-                           double &kxx, double &kyy, bool &touched);
-    void nodes_against_segments(std::size_t a, std::size_t b, double factor, std::vector<Record> &rec,
-                                bool &touched);
+    /** The contacts of pairs [begin, end) of the list into @p chunk. */
+    void evaluate_pairs(std::size_t begin, std::size_t end, ContactChunk &chunk) const;
+    void node_against_disc(std::size_t soft_body, std::size_t disc, ContactChunk &chunk) const;
+    void nodes_against_segments(std::size_t a, std::size_t b, double factor, ContactChunk &chunk) const;
+    /** Rebuilds the pair list and carries the springs of the pairs that stay over to it. */
+    void rebuild_pairs();
     /** The contact law with normal stiffness @p k_normal, the tangential one in the law's ratio. */
     ContactLaw law_with_stiffness(double k_normal) const;
     /** @p law at one contact, its tangential spring @p key carried over from the last step. */
-    ContactLaw::Force spring_contact(std::uint64_t key, const ContactLaw &law, double overlap, double vn, double vt,
-                                     double m_eff);
+    ContactLaw::Force spring_contact(ContactChunk &chunk, std::uint64_t key, const ContactLaw &law, double overlap,
+                                     double vn, double vt, double m_eff) const;
 
     DiscSystem &       discs;
     SoftBodies &       soft;
@@ -164,7 +192,13 @@ namespace softpack
     std::vector<double> bound_x, bound_y, bound_r; // bounding circles of all bodies
     BodyPairList        list;
     std::vector<double> nfx, nfy;                  // forces on soft nodes
-    std::unordered_map<std::uint64_t, double> history, new_history;
+    // Tangential springs of the last step, pair after pair in the list's order: those of pair p
+    // are springs[spring_begin[p] .. spring_begin[p + 1]) (no search over all of them, no
+    // allocation per contact).
+    std::vector<Spring>        springs;
+    std::vector<std::uint32_t> spring_begin{0};
+    std::vector<ContactChunk>  chunks;
+    std::vector<double>        segment_length; // reference length of each boundary segment / R
     std::vector<Record> records;
     std::array<double, 4> wall_force{};
     std::array<double, 2> stiffness{};
