@@ -328,7 +328,8 @@ namespace softpack
           continue;
         // Reference segment length: the stiffness per point is k_line ℓ_ref / m, so that a node's
         // share of a flat contact is k_line times its tributary length, as at the walls.
-        const double l_ref = soft.radius[b] * segment_length[kb];
+        const double     l_ref = soft.radius[b] * segment_length[kb];
+        const ContactLaw law   = law_with_stiffness(s.line_stiffness * l_ref / m);
         for (unsigned int q = 0; q < m; ++q)
           {
             const double xi = (q + 0.5) / m, w0 = 1 - xi, w1 = xi;
@@ -344,8 +345,7 @@ namespace softpack
             const double rvy = vy - (discs.vy[h] + discs.omega[h] * a * nx);
             const double m_pt  = (w0 * soft.mass[ka] + w1 * soft.mass[kc]);
             const double m_eff = m_pt * discs.mass[h] / (m_pt + discs.mass[h]);
-            const auto   f = spring_contact(c, node_key(m * ka + q, int(h)), law_with_stiffness(s.line_stiffness * l_ref / m),
-                                          overlap, rvx * nx + rvy * ny, rvx * tx + rvy * ty, m_eff);
+            const auto   f = spring_contact(c, node_key(m * ka + q, int(h)), law, overlap, rvx * nx + rvy * ny, rvx * tx + rvy * ty, m_eff);
             const double fx = f.normal * nx + f.tangential * tx, fy = f.normal * ny + f.tangential * ty;
             c.node_forces.push_back({std::uint32_t(ka), w0 * fx, w0 * fy});
             c.node_forces.push_back({std::uint32_t(kc), w1 * fx, w1 * fy});
