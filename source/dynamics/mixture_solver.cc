@@ -1,5 +1,6 @@
 #include <softpack/base/parallel.h>
 #include <softpack/base/input_error.h>
+#include <softpack/contact/boundary_circle.h>
 #include <softpack/dynamics/mixture_solver.h>
 #include <softpack/io/checkpoint.h>
 
@@ -25,16 +26,6 @@ namespace softpack
     std::uint64_t node_key(const std::size_t node, const int other)
     {
       return (std::uint64_t(1) << 63) | (std::uint64_t(node) << 24) | std::uint64_t(other + 8);
-    }
-
-    // Closest point of segment [a, b] to p: parameter s in [0, 1] and squared distance.
-    inline void closest_on_segment(double px, double py, double ax, double ay, double bx, double by,
-                                   double &s, double &d2)
-    {
-      const double ex = bx - ax, ey = by - ay, l2 = ex * ex + ey * ey;
-      s = l2 > 0 ? std::clamp(((px - ax) * ex + (py - ay) * ey) / l2, 0.0, 1.0) : 0.0;
-      const double qx = ax + s * ex - px, qy = ay + s * ey - py;
-      d2 = qx * qx + qy * qy;
     }
   } // namespace
 
@@ -283,53 +274,36 @@ namespace softpack
   {
     // The boundary polygon of soft body b against the circle of disc h, integrated along each
     // segment with a composite midpoint rule of `points_per_segment` points: a curved disc can
-    // bulge between two nodes, which a node-only check would not see.
+    // bulge between two nodes, which a node-only check would not see. The geometry is
+    // boundary_circle's, shared with the implicit solver; the law, history and records are here.
     constexpr unsigned int m = points_per_segment;
-    const std::size_t i = body_of_soft[b], o = soft.first_node(b);
-    const auto &      tpl = soft.shape();
-    const std::size_t nb = tpl.boundary_nodes.size();
+    const std::size_t i = body_of_soft[b];
     const double      r = discs.radius[h];
     const int         lo = std::min<int>(i, h), hi = std::max<int>(i, h);
     const double      sign = (int(i) == hi) ? 1 : -1; // records: force by lo on hi
-    for (std::size_t kb = 0; kb < nb; ++kb)
-      {
-        const std::size_t ka = o + tpl.boundary_nodes[kb], kc = o + tpl.boundary_nodes[(kb + 1) % nb];
-        double t, d2;
-        closest_on_segment(discs.x[h], discs.y[h], soft.x[ka], soft.y[ka], soft.x[kc], soft.y[kc], t, d2);
-        if (d2 >= r * r)
-          continue;
-        // Reference segment length: the stiffness per point is k_line ℓ_ref / m, so that a node's
-        // share of a flat contact is k_line times its tributary length, as at the walls.
-        const double l_ref = soft.radius[b] * std::hypot(tpl.reference_x[tpl.boundary_nodes[(kb + 1) % nb]] -
-                                                           tpl.reference_x[tpl.boundary_nodes[kb]],
-                                                         tpl.reference_y[tpl.boundary_nodes[(kb + 1) % nb]] -
-                                                           tpl.reference_y[tpl.boundary_nodes[kb]]);
-        for (unsigned int q = 0; q < m; ++q)
-          {
-            const double xi = (q + 0.5) / m, w0 = 1 - xi, w1 = xi;
-            const double px = w0 * soft.x[ka] + w1 * soft.x[kc], py = w0 * soft.y[ka] + w1 * soft.y[kc];
-            const double dx = px - discs.x[h], dy = py - discs.y[h], e2 = dx * dx + dy * dy;
-            if (e2 >= r * r)
-              continue;
-            const double d = std::sqrt(e2), nx = dx / d, ny = dy / d, tx = -ny, ty = nx;
-            const double overlap = r - d, a = r - 0.5 * overlap;
-            const double vx = w0 * soft.vx[ka] + w1 * soft.vx[kc], vy = w0 * soft.vy[ka] + w1 * soft.vy[kc];
-            // Velocity of the boundary point relative to the disc's surface point under it.
-            const double rvx = vx - (discs.vx[h] - discs.omega[h] * a * ny);
-            const double rvy = vy - (discs.vy[h] + discs.omega[h] * a * nx);
-            const double m_pt  = (w0 * soft.mass[ka] + w1 * soft.mass[kc]);
-            const double m_eff = m_pt * discs.mass[h] / (m_pt + discs.mass[h]);
-            const auto   f = spring_contact(node_key(m * ka + q, int(h)), law_with_stiffness(s.line_stiffness * l_ref / m),
-                                          overlap, rvx * nx + rvy * ny, rvx * tx + rvy * ty, m_eff);
-            const double fx = f.normal * nx + f.tangential * tx, fy = f.normal * ny + f.tangential * ty;
-            nfx[ka] += w0 * fx, nfy[ka] += w0 * fy;
-            nfx[kc] += w1 * fx, nfy[kc] += w1 * fy;
-            discs.fx[h] -= fx, discs.fy[h] -= fy;
-            discs.torque[h] += -a * f.tangential;
-            rec.push_back({lo, hi, discs.x[h] + a * nx, discs.y[h] + a * ny, sign * fx, sign * fy, f.normal, overlap});
-            touched = true;
-          }
-      }
+    boundary_circle::for_each_point_inside(
+      soft.shape(), soft.radius[b], soft.x, soft.y, soft.first_node(b), discs.x[h], discs.y[h], r, m,
+      [&](const boundary_circle::Point &p) {
+        const std::size_t ka = p.a, kc = p.c;
+        const double      w0 = p.w0, w1 = p.w1, nx = p.nx, ny = p.ny, tx = -ny, ty = nx;
+        const double      overlap = p.overlap, a = r - 0.5 * overlap;
+        const double vx = w0 * soft.vx[ka] + w1 * soft.vx[kc], vy = w0 * soft.vy[ka] + w1 * soft.vy[kc];
+        // Velocity of the boundary point relative to the disc's surface point under it.
+        const double rvx = vx - (discs.vx[h] - discs.omega[h] * a * ny);
+        const double rvy = vy - (discs.vy[h] + discs.omega[h] * a * nx);
+        const double m_pt  = (w0 * soft.mass[ka] + w1 * soft.mass[kc]);
+        const double m_eff = m_pt * discs.mass[h] / (m_pt + discs.mass[h]);
+        const auto   f = spring_contact(node_key(m * ka + p.q, int(h)),
+                                        law_with_stiffness(s.line_stiffness * p.segment_length / m), overlap,
+                                        rvx * nx + rvy * ny, rvx * tx + rvy * ty, m_eff);
+        const double fx = f.normal * nx + f.tangential * tx, fy = f.normal * ny + f.tangential * ty;
+        nfx[ka] += w0 * fx, nfy[ka] += w0 * fy;
+        nfx[kc] += w1 * fx, nfy[kc] += w1 * fy;
+        discs.fx[h] -= fx, discs.fy[h] -= fy;
+        discs.torque[h] += -a * f.tangential;
+        rec.push_back({lo, hi, discs.x[h] + a * nx, discs.y[h] + a * ny, sign * fx, sign * fy, f.normal, overlap});
+        touched = true;
+      });
   }
 
   void MixtureSolver::nodes_against_segments(const std::size_t A, const std::size_t B, const double factor,

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <softpack/analysis/contact_network.h>
+#include <softpack/contact/boundary_circle.h>
 #include <softpack/contact/contact_law.h>
 #include <softpack/scene/disc_system.h>
 #include <softpack/scene/domain.h>
@@ -129,8 +130,8 @@ namespace softpack
     const BodyPairList &pairs() const { return list; }
     unsigned long n_node_contacts() const { return last_node_contacts; }
 
-    /** Points of the midpoint rule along each boundary segment for soft–disc contacts. */
-    static constexpr unsigned int points_per_segment = 8;
+    /** Points of the midpoint rule along each boundary segment for soft–disc contacts (boundary_circle.h). */
+    static constexpr unsigned int points_per_segment = boundary_circle::default_points_per_segment;
 
     /** Wall-clock seconds spent in: contacts, soft internal forces, hard walls+damping, integration. */
     std::array<double, 4> timers{};
