@@ -1,6 +1,7 @@
 #pragma once
 
 #include <softpack/analysis/contact_network.h>
+#include <softpack/contact/boundary_circle.h>
 #include <softpack/contact/contact_law.h>
 #include <softpack/scene/disc_system.h>
 #include <softpack/scene/domain.h>
@@ -128,8 +129,8 @@ namespace softpack
     const BodyPairList &pairs() const { return list; }
     unsigned long n_node_contacts() const { return last_node_contacts; }
 
-    /** Points of the midpoint rule along each boundary segment for soft–disc contacts. */
-    static constexpr unsigned int points_per_segment = 8;
+    /** Points of the midpoint rule along each boundary segment for soft–disc contacts (boundary_circle.h). */
+    static constexpr unsigned int points_per_segment = boundary_circle::default_points_per_segment;
 
     /** Wall-clock seconds spent in: contacts, soft internal forces, hard walls+damping, integration. */
     std::array<double, 4> timers{};
@@ -198,7 +199,6 @@ namespace softpack
     std::vector<Spring>        springs;
     std::vector<std::uint32_t> spring_begin{0};
     std::vector<ContactChunk>  chunks;
-    std::vector<double>        segment_length; // reference length of each boundary segment / R
     std::vector<Record> records;
     std::array<double, 4> wall_force{};
     std::array<double, 2> stiffness{};
