@@ -18,9 +18,11 @@ namespace softpack
     constexpr double push_x[4] = {1, -1, 0, 0}, push_y[4] = {0, 0, 1, -1};
   } // namespace
 
-  QuasiStaticSolver::QuasiStaticSolver(SoftBodies &b, const double k)
+  QuasiStaticSolver::QuasiStaticSolver(SoftBodies &b, const double k, const double k_d, const unsigned int m)
     : bodies(b)
     , k_wall(k)
+    , k_disc(k_d)
+    , points_per_segment(m)
   {
     // Sparsity from the template's cell node lists, 2 dofs per node, body after body.
     const SoftBodyTemplate &tpl     = bodies.shape();
@@ -35,6 +37,20 @@ namespace softpack
               dofs[2 * a + i] = 2 * (bodies.first_node(body) + tpl.cell_nodes[c * n_shape + a]) + i;
           for (const auto row : dofs)
             dsp.add_entries(row, dofs.begin(), dofs.end());
+        }
+    // The disc penalty couples the two nodes of a boundary segment: neighbours on one face of one
+    // cell, so already there (checked for Q2 at 1 and 2 refinements); added anyway, for any template.
+    const std::size_t nb = tpl.boundary_nodes.size();
+    for (std::size_t body = 0; body < bodies.n_bodies(); ++body)
+      for (std::size_t kb = 0; kb < nb; ++kb)
+        {
+          const std::size_t a = bodies.first_node(body) + tpl.boundary_nodes[kb],
+                            c = bodies.first_node(body) + tpl.boundary_nodes[(kb + 1) % nb];
+          for (const std::size_t row : {a, c})
+            for (const std::size_t col : {a, c})
+              for (unsigned int i = 0; i < 2; ++i)
+                for (unsigned int k = 0; k < 2; ++k)
+                  dsp.add(2 * row + i, 2 * col + k);
         }
     sparsity.copy_from(dsp);
     matrix.reinit(sparsity);
@@ -70,6 +86,20 @@ namespace softpack
     r.reinit(2 * bodies.n_nodes());
     wall_force.fill(0.0);
     bodies.add_wall_penalty(box, k_wall, fx, fy, wall_force);
+    // Discs: f = k g n on each point inside, to the segment's nodes by w0, w1 (MixtureSolver's
+    // node_against_disc at rest, without friction).
+    disc_force.assign(discs.size(), {{0.0, 0.0}});
+    const unsigned int m = points_per_segment;
+    for (std::size_t h = 0; h < discs.size(); ++h)
+      for (std::size_t body = 0; body < bodies.n_bodies(); ++body)
+        boundary_circle::for_each_point_inside(
+          bodies.shape(), bodies.radius[body], bodies.x, bodies.y, bodies.first_node(body), discs[h].x, discs[h].y,
+          discs[h].radius, m, [&](const boundary_circle::Point &p) {
+            const double f = k_disc * p.segment_length / m * p.overlap, f_x = f * p.nx, f_y = f * p.ny;
+            fx[p.a] += p.w0 * f_x, fy[p.a] += p.w0 * f_y;
+            fx[p.c] += p.w1 * f_x, fy[p.c] += p.w1 * f_y;
+            disc_force[h][0] -= f_x, disc_force[h][1] -= f_y;
+          });
     for (std::size_t i = 0; i < bodies.n_nodes(); ++i)
       r[2 * i] = -fx[i], r[2 * i + 1] = -fy[i];
     return min_j;
@@ -180,6 +210,27 @@ namespace softpack
             if (active)
               matrix.add(face_dofs, k_face);
           }
+
+        // Disc penalty on the points inside (see the class documentation).
+        for (const auto &disc : discs)
+          boundary_circle::for_each_point_inside(
+            tpl, bodies.radius[body], bodies.x, bodies.y, offset, disc.x, disc.y, disc.radius, points_per_segment,
+            [&](const boundary_circle::Point &p) {
+              const double k   = k_disc * p.segment_length / points_per_segment, n[2] = {p.nx, p.ny};
+              const double g_d = p.overlap / p.distance;
+              // ∂f/∂p = k (−n⊗n + (g/d)(I − n⊗n))
+              double df[2][2];
+              for (unsigned int i = 0; i < 2; ++i)
+                for (unsigned int j = 0; j < 2; ++j)
+                  df[i][j] = k * (-(1 + g_d) * n[i] * n[j] + (i == j ? g_d : 0.0));
+              const std::size_t node[2] = {p.a, p.c};
+              const double      w[2]    = {p.w0, p.w1};
+              for (unsigned int a = 0; a < 2; ++a)
+                for (unsigned int b = 0; b < 2; ++b)
+                  for (unsigned int i = 0; i < 2; ++i)
+                    for (unsigned int j = 0; j < 2; ++j)
+                      matrix.add(2 * node[a] + i, 2 * node[b] + j, -w[a] * w[b] * df[i][j]);
+            });
       }
   }
 
@@ -223,7 +274,10 @@ namespace softpack
     for (;; ++report.iterations)
       {
         report.residual_norms.push_back(norm);
-        const double scale = std::max(force_floor, wall_force[0] + wall_force[1] + wall_force[2] + wall_force[3]);
+        double scale = wall_force[0] + wall_force[1] + wall_force[2] + wall_force[3];
+        for (const auto &f : disc_force)
+          scale += std::hypot(f[0], f[1]);
+        scale = std::max(force_floor, scale);
         if (norm <= settings.tolerance * scale)
           {
             report.converged = true;
@@ -275,7 +329,7 @@ namespace softpack
         if (!accepted)
           {
             bodies.x = x0, bodies.y = y0;
-            residual(r, body); // restores the wall forces of the accepted state
+            residual(r, body); // restores the wall and disc forces of the accepted state
             if (norm <= 1e3 * settings.tolerance * scale)
               {
                 // Round-off floor: no descent left, but the residual is within a few digits of
