@@ -127,7 +127,7 @@ int main()
 
         // What is left of the explicit run's dynamics: the static imbalance at its positions,
         // |r_e| (the implicit residual there, all dofs), beside the implicit solve's last |r_i|.
-        // Over 40 explicit states relaxed 3000-24000 steps per approach (|r_e|/F from 5e-2 down
+        // Over 48 explicit states relaxed 3000-24000 steps per approach (|r_e|/F from 5e-2 down
         // to 2e-10, falling ~35x per 4000 steps), |F_e/F_i - 1| stayed below 2.0 |r_e|/F and
         // max|x_e - x_i|/D below 2.1 |r_e|/(E* D): the tolerances are 4 (|r_e| + |r_i|), about
         // twice that. At 30000 steps |r_e| is at round-off (it no longer falls with more steps);

@@ -32,9 +32,10 @@ namespace softpack
    *   the full rule and the volumetric tangent on the reduced rule;
    * - walls, per active face point (overlap d > 0, push direction e): k_wall N_a N_b ds e⊗e,
    *   plus the change of the length element ds = |dx/ds| w with the nodes, −k_wall d N_a e ⊗ t̂ N'_b w
-   *   (O(d/h) beside the first; without it Newton would converge linearly, at that rate).
+   *   (O(d/h) beside the first; without it Newton would converge linearly, at that rate);
    * - discs, per point inside (overlap g, distance d from the centre, normal n): ∂f/∂p =
-   *   k (−n⊗n + (g/d)(I − n⊗n)), block (a, b) of ∂r/∂x = −w_a w_b ∂f/∂p (symmetric).
+   *   k (−n⊗n + (g/d)(I − n⊗n)), block (a, b) of ∂r/∂x = −w_a w_b ∂f/∂p (symmetric; the g/d
+   *   term, from the turning normal, is as small as the wall's length term and as necessary).
    * The wall term makes the matrix slightly unsymmetric; SparseDirectUMFPACK (LU) does not care.
    *
    * Rigid modes (translations, and the rotation the frictionless walls and discs leave free) are
