@@ -314,7 +314,7 @@ namespace softpack
     summary.add("soft_nodes_per_body", shape.n_nodes());
     summary.add("soft_mass_scaling", mass_scaling);
     summary.add("internal_damping", set.internal_damping);
-    summary.add("n_threads", 1u);
+    summary.add("n_threads", parallel::n_threads());
     summary.add("neighbour_list_builds", solver.pairs().n_builds());
     summary.add("seconds_contacts", solver.timers[0]);
     summary.add("seconds_soft_forces", solver.timers[1]);
