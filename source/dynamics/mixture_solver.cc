@@ -131,7 +131,7 @@ namespace softpack
   {
     // Work per chunk of the parallel loops: enough to pay for a task, a fixed size so that
     // results do not depend on the number of threads.
-    constexpr std::size_t body_chunk = 16, node_chunk = 2048, pair_chunk = 128;
+    constexpr std::size_t body_chunk = 16, node_chunk = 2048, pair_chunk = 64;
   } // namespace
 
   void MixtureSolver::update_soft_bodies()

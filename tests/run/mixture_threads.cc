@@ -1,6 +1,7 @@
 // A mixture gives the same bits on 1 and 2 threads: 60 bodies, half of them soft (30 × 89 =
 // 2670 nodes: two node chunks and four body chunks of the parallel loops, several batches of
-// the soft-force kernel), 25 000 steps of a fast compression (ε̇ ≤ 40/s) from a dense gas into contact, then every body's
+// the soft-force kernel; 76 body–body contacts at the end, so more than one 64-pair chunk of the
+// contact loop), 25 000 steps of a fast compression (ε̇ ≤ 40/s) from a dense gas into contact, then every body's
 // position and velocity and every contact force of final.h5 compared exactly.
 #include <softpack/app/commands.h>
 #include <softpack/io/snapshot.h>
