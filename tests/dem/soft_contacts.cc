@@ -11,6 +11,7 @@
 #include <softpack/quasistatic/quasistatic_solver.h>
 
 #include "../checks.h"
+#include "../tangent_check.h"
 
 #include <cmath>
 #include <cstdio>
@@ -174,29 +175,7 @@ int main()
     {
       implicit.assemble_tangent();
       std::mt19937                           rng(7);
-      std::uniform_real_distribution<double> u(-1, 1);
-      const double h = 1e-6 * R;
-      const auto   x0 = quiet.x, y0 = quiet.y;
-      double       worst = 0;
-      std::size_t  body;
-      for (int direction = 0; direction < 4; ++direction)
-        {
-          dealii::Vector<double> v(2 * quiet.n_nodes()), kv(2 * quiet.n_nodes()), rp, rm;
-          for (auto &vi : v)
-            vi = u(rng);
-          for (std::size_t i = 0; i < quiet.n_nodes(); ++i)
-            quiet.x[i] = x0[i] + h * v[2 * i], quiet.y[i] = y0[i] + h * v[2 * i + 1];
-          implicit.residual(rp, body);
-          for (std::size_t i = 0; i < quiet.n_nodes(); ++i)
-            quiet.x[i] = x0[i] - h * v[2 * i], quiet.y[i] = y0[i] - h * v[2 * i + 1];
-          implicit.residual(rm, body);
-          implicit.tangent().vmult(kv, v);
-          rp -= rm;
-          rp /= 2 * h;
-          rp -= kv;
-          worst = std::max(worst, rp.l2_norm() / kv.l2_norm());
-        }
-      quiet.x = x0, quiet.y = y0;
+      const double worst = softpack_tests::tangent_difference_error(implicit, quiet, 1e-6 * R, rng);
       check("tangent with discs: |dr/dx v (differences) - K v| / |K v| < 1e-7", worst < 1e-7, 1, 0);
     }
   }

@@ -5,6 +5,7 @@
 #include <softpack/quasistatic/quasistatic_solver.h>
 
 #include "../checks.h"
+#include "../tangent_check.h"
 
 #include <algorithm>
 #include <cmath>
@@ -96,27 +97,7 @@ int main()
     for (std::size_t i = 0; i < grain.n_nodes(); ++i)
       grain.x[i] += 1e-3 * R * u(rng), grain.y[i] += 1e-3 * R * u(rng);
     solver.assemble_tangent();
-    const double h = 1e-6 * R;
-    const auto   x0 = grain.x, y0 = grain.y;
-    double       worst = 0;
-    for (int direction = 0; direction < 4; ++direction)
-      {
-        dealii::Vector<double> v(2 * grain.n_nodes()), kv(2 * grain.n_nodes()), rp, rm;
-        for (auto &vi : v)
-          vi = u(rng);
-        for (std::size_t i = 0; i < grain.n_nodes(); ++i)
-          grain.x[i] = x0[i] + h * v[2 * i], grain.y[i] = y0[i] + h * v[2 * i + 1];
-        solver.residual(rp, body);
-        for (std::size_t i = 0; i < grain.n_nodes(); ++i)
-          grain.x[i] = x0[i] - h * v[2 * i], grain.y[i] = y0[i] - h * v[2 * i + 1];
-        solver.residual(rm, body);
-        solver.tangent().vmult(kv, v);
-        rp -= rm;
-        rp /= 2 * h;
-        rp -= kv;
-        worst = std::max(worst, rp.l2_norm() / kv.l2_norm());
-      }
-    grain.x = x0, grain.y = y0;
+    const double worst = softpack_tests::tangent_difference_error(solver, grain, 1e-6 * R, rng);
     std::printf("tangent: max |dr/dx v (central differences) - K v| / |K v| over 4 directions: %s 1e-7\n",
                 worst < 1e-7 ? "below" : "ABOVE");
     softpack_tests::n_failed += !(worst < 1e-7);
