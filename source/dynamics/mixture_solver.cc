@@ -267,20 +267,18 @@ namespace softpack
   {
     // The pair's springs come in about the order of the last step: search on from the last
     // one found, then from the pair's first.
-    double xi = 0;
-    for (std::size_t k = c.cursor; k < c.last_end; ++k)
-      if (springs[k].key == key)
-        {
-          xi = springs[k].xi, c.cursor = k + 1;
-          goto found;
-        }
-    for (std::size_t k = c.last_begin; k < c.cursor; ++k)
-      if (springs[k].key == key)
-        {
-          xi = springs[k].xi, c.cursor = k + 1;
-          break;
-        }
-  found:
+    double xi   = 0;
+    auto   find = [&](const std::size_t from, const std::size_t to) {
+      for (std::size_t k = from; k < to; ++k)
+        if (springs[k].key == key)
+          {
+            xi = springs[k].xi, c.cursor = k + 1;
+            return true;
+          }
+      return false;
+    };
+    if (!find(c.cursor, c.last_end))
+      find(c.last_begin, c.cursor);
     const auto f = law.force(overlap, vn, vt, m_eff, s.time_step, xi);
     c.springs.push_back({key, xi});
     return f;
