@@ -1,6 +1,7 @@
 #include <softpack/app/run_checkpoints.h>
 #include <softpack/base/input_error.h>
 #include <softpack/base/parameters.h>
+#include <softpack/io/checkpoint.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -76,16 +77,16 @@ namespace softpack
     , last_written(std::chrono::steady_clock::now())
   {}
 
-  std::optional<Checkpoint> RunCheckpoints::find()
+  std::optional<StateArchive> RunCheckpoints::find()
   {
     if (!resume || !std::filesystem::exists(file))
       return std::nullopt;
     const std::string advice = "; set Checkpoint/Resume = never to start anew (the checkpoint is then overwritten), "
                                "or choose another Output directory";
-    Checkpoint c;
+    StateArchive c;
     try
       {
-        c = Checkpoint::read(file);
+        c = read_checkpoint(file);
         c.get_text("parameters");
         run_state(c);
       }
@@ -99,7 +100,7 @@ namespace softpack
     return c;
   }
 
-  RunState RunCheckpoints::run_state(const Checkpoint &c)
+  RunState RunCheckpoints::run_state(const StateArchive &c)
   {
     RunState s;
     s.step            = c.get_integer("run/step");
@@ -122,7 +123,7 @@ namespace softpack
            std::chrono::duration<double>(std::chrono::steady_clock::now() - last_written).count() >= interval;
   }
 
-  void RunCheckpoints::write(Checkpoint &c, const RunState &s)
+  void RunCheckpoints::write(StateArchive &c, const RunState &s)
   {
     const auto t0 = std::chrono::steady_clock::now();
     c.put_integer("run/step", s.step);
@@ -133,7 +134,7 @@ namespace softpack
     c.put("run/wall_seconds", s.wall_seconds);
     c.put("run/paraview_frames", s.paraview_frames);
     c.put_text("parameters", prm_text);
-    c.write(file);
+    write_checkpoint(c, file);
     last_written      = std::chrono::steady_clock::now();
     last_step_written = s.step;
     if (verbose)

@@ -1,5 +1,5 @@
 #include <softpack/contact/neighbour_list.h>
-#include <softpack/io/checkpoint.h>
+#include <softpack/base/state_archive.h>
 
 #include <algorithm>
 #include <cmath>
@@ -140,7 +140,7 @@ namespace softpack
       }
   }
 
-  void NeighbourList::save(Checkpoint &c, const std::string &prefix) const
+  void NeighbourList::save(StateArchive &c, const std::string &prefix) const
   {
     c.put_integers(prefix + "first", first);
     c.put_integers(prefix + "second", second);
@@ -153,7 +153,7 @@ namespace softpack
     c.put_integer(prefix + "builds", builds);
   }
 
-  void NeighbourList::load(const Checkpoint &c, const std::string &prefix)
+  void NeighbourList::load(const StateArchive &c, const std::string &prefix)
   {
     first            = c.get_integers<std::uint32_t>(prefix + "first");
     second           = c.get_integers<std::uint32_t>(prefix + "second");

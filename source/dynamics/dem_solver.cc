@@ -1,8 +1,9 @@
-#include <softpack/base/parallel.h>
-#include <softpack/dynamics/dem_solver.h>
-#include <softpack/io/checkpoint.h>
-
 #include <softpack/base/input_error.h>
+#include <softpack/base/parallel.h>
+#include <softpack/base/state_archive.h>
+#include <softpack/dynamics/dem_solver.h>
+#include <softpack/dynamics/disc_integration.h>
+#include <softpack/scene/scene_archive.h>
 
 #include <cmath>
 
@@ -25,6 +26,7 @@ namespace softpack
     , alpha(mass_damping)
     , dt(time_step)
     , skin(s)
+    , every_disc(disc_integration::all(d.size()))
   {}
 
   void DemSolver::initialise()
@@ -45,53 +47,18 @@ namespace softpack
 
   void DemSolver::step(const double rate_x, const double rate_y)
   {
-    const double half = 0.5 * dt;
-    const std::size_t n = discs.size();
-
-    // Kick and drift.
-    parallel::for_each_chunk(n, chunk_size, [&](std::size_t, std::size_t b, std::size_t e) {
-      for (std::size_t i = b; i < e; ++i)
-        {
-          discs.vx[i] += half * discs.fx[i] * discs.inv_mass[i];
-          discs.vy[i] += half * discs.fy[i] * discs.inv_mass[i];
-          discs.omega[i] += half * discs.torque[i] * discs.inv_inertia[i];
-          discs.x[i] += dt * discs.vx[i];
-          discs.y[i] += dt * discs.vy[i];
-          discs.theta[i] += dt * discs.omega[i];
-        }
-    });
-
-    // Affine strain of positions and walls about the centre.
+    disc_integration::kick_and_drift(discs, every_disc, dt);
     if (rate_x != 0 || rate_y != 0)
       {
-        const double sx = 1 - rate_x * dt, sy = 1 - rate_y * dt;
-        const double cx = domain.centre_x(), cy = domain.centre_y();
-        for (std::size_t i = 0; i < n; ++i)
-          {
-            discs.x[i] = cx + (discs.x[i] - cx) * sx;
-            discs.y[i] = cy + (discs.y[i] - cy) * sy;
-          }
-        domain.x_min = cx + (domain.x_min - cx) * sx;
-        domain.x_max = cx + (domain.x_max - cx) * sx;
-        domain.y_min = cy + (domain.y_min - cy) * sy;
-        domain.y_max = cy + (domain.y_max - cy) * sy;
-        list.apply_affine(sx, sy, cx, cy);
+        const AffineStep affine(domain, rate_x, rate_y, dt);
+        affine.apply(discs.x, discs.y);
+        affine.apply(domain);
+        list.apply_affine(affine.sx, affine.sy, affine.cx, affine.cy);
       }
-
     if (list.needs_rebuild(discs))
       list.build(discs, domain, skin);
-
     compute_forces();
-
-    // Second kick.
-    parallel::for_each_chunk(n, chunk_size, [&](std::size_t, std::size_t b, std::size_t e) {
-      for (std::size_t i = b; i < e; ++i)
-        {
-          discs.vx[i] += half * discs.fx[i] * discs.inv_mass[i];
-          discs.vy[i] += half * discs.fy[i] * discs.inv_mass[i];
-          discs.omega[i] += half * discs.torque[i] * discs.inv_inertia[i];
-        }
-    });
+    disc_integration::kick(discs, every_disc, dt);
   }
 
   void DemSolver::compute_forces()
@@ -270,7 +237,7 @@ namespace softpack
     return net;
   }
 
-  void DemSolver::save(Checkpoint &c) const
+  void DemSolver::save(StateArchive &c) const
   {
     softpack::save(c, "discs/", discs);
     softpack::save(c, "", domain);
@@ -284,7 +251,7 @@ namespace softpack
     c.put("dem/time_step", dt);
   }
 
-  void DemSolver::load(const Checkpoint &c)
+  void DemSolver::load(const StateArchive &c)
   {
     if (c.get_real("dem/time_step") != dt)
       throw InputError("the checkpoint's time step differs from this run's: it was written by another "
@@ -300,5 +267,18 @@ namespace softpack
     for (unsigned int a = 0; a < 4; ++a)
       wall_force[a] = w.at(a);
     stiffness = {{k.at(0), k.at(1)}};
+  }
+
+  PackingState DemSolver::state() const
+  {
+    PackingState st{discs, domain, {}, {}, {}, {}};
+    for (std::size_t p = 0; p < list.n_pairs(); ++p)
+      if (list.history[p] != 0)
+        {
+          st.history_first.push_back(list.first[p]);
+          st.history_second.push_back(list.second[p]);
+          st.history.push_back(list.history[p]);
+        }
+    return st;
   }
 } // namespace softpack

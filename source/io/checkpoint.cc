@@ -1,7 +1,5 @@
 #include <softpack/base/input_error.h>
 #include <softpack/io/checkpoint.h>
-#include <softpack/scene/disc_system.h>
-#include <softpack/scene/domain.h>
 
 #include <hdf5.h>
 
@@ -90,64 +88,7 @@ namespace softpack
     }
   } // namespace
 
-  const std::vector<double> &Checkpoint::get_reals(const std::string &name) const
-  {
-    const auto it = reals.find(name);
-    if (it == reals.end())
-      throw InputError("the checkpoint '" + source + "' has no entry '" + name + "'");
-    return it->second;
-  }
-
-  double Checkpoint::get_real(const std::string &name) const
-  {
-    const auto &v = get_reals(name);
-    if (v.size() != 1)
-      throw InputError("the checkpoint '" + source + "' entry '" + name + "' is not one number");
-    return v[0];
-  }
-
-  const std::vector<std::int64_t> &Checkpoint::integer_array(const std::string &name) const
-  {
-    const auto it = integers.find(name);
-    if (it == integers.end())
-      throw InputError("the checkpoint '" + source + "' has no entry '" + name + "'");
-    return it->second;
-  }
-
-  std::int64_t Checkpoint::get_integer(const std::string &name) const
-  {
-    const auto &v = integer_array(name);
-    if (v.size() != 1)
-      throw InputError("the checkpoint '" + source + "' entry '" + name + "' is not one integer");
-    return v[0];
-  }
-
-  const std::string &Checkpoint::get_text(const std::string &name) const
-  {
-    const auto it = texts.find(name);
-    if (it == texts.end())
-      throw InputError("the checkpoint '" + source + "' has no entry '" + name + "'");
-    return it->second;
-  }
-
-  bool Checkpoint::has(const std::string &name) const
-  {
-    return reals.count(name) || integers.count(name) || texts.count(name);
-  }
-
-  std::size_t Checkpoint::n_bytes() const
-  {
-    std::size_t n = 0;
-    for (const auto &[name, v] : reals)
-      n += 8 * v.size();
-    for (const auto &[name, v] : integers)
-      n += 8 * v.size();
-    for (const auto &[name, v] : texts)
-      n += v.size();
-    return n;
-  }
-
-  void Checkpoint::write(const std::string &path) const
+  void write_checkpoint(const StateArchive &archive, const std::string &path)
   {
     const std::string tmp = path + ".tmp";
     {
@@ -171,17 +112,17 @@ namespace softpack
           H5Tclose(type);
 
           std::ostringstream index;
-          for (const auto &[name, values] : reals)
+          for (const auto &[name, values] : archive.real_arrays())
             {
               write_dataset(file, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, values.data(), values.size());
               index << "r " << name << '\n';
             }
-          for (const auto &[name, values] : integers)
+          for (const auto &[name, values] : archive.integer_arrays())
             {
               write_dataset(file, name, H5T_STD_I64LE, H5T_NATIVE_INT64, values.data(), values.size());
               index << "i " << name << '\n';
             }
-          for (const auto &[name, text] : texts)
+          for (const auto &[name, text] : archive.text_arrays())
             {
               write_text(file, name, text);
               index << "t " << name << '\n';
@@ -205,10 +146,9 @@ namespace softpack
     std::filesystem::rename(tmp, path);
   }
 
-  Checkpoint Checkpoint::read(const std::string &path)
+  StateArchive read_checkpoint(const std::string &path)
   {
-    Checkpoint c;
-    c.source = path;
+    StateArchive c(path);
     const QuietHdf5 quiet;
     if (H5Fis_hdf5(path.c_str()) <= 0)
       throw InputError("'" + path + "' is not a softpack checkpoint: it is not an HDF5 file");
@@ -232,11 +172,11 @@ namespace softpack
             require(line.size() > 2 && line[1] == ' ', "its index is damaged");
             const std::string name = line.substr(2);
             if (line[0] == 'r')
-              c.reals[name] = read_dataset<double>(file, name, H5T_NATIVE_DOUBLE);
+              c.put(name, read_dataset<double>(file, name, H5T_NATIVE_DOUBLE));
             else if (line[0] == 'i')
-              c.integers[name] = read_dataset<std::int64_t>(file, name, H5T_NATIVE_INT64);
+              c.put_integers(name, read_dataset<std::int64_t>(file, name, H5T_NATIVE_INT64));
             else if (line[0] == 't')
-              c.texts[name] = read_text(file, name);
+              c.put_text(name, read_text(file, name));
             else
               require(false, "its index is damaged");
           }
@@ -248,45 +188,5 @@ namespace softpack
       }
     H5Fclose(file);
     return c;
-  }
-
-  namespace
-  {
-    // The disc arrays by name, in one place for save and load.
-    template <typename Discs, typename F>
-    void for_each_array(Discs &d, F f)
-    {
-      f("x", d.x), f("y", d.y), f("vx", d.vx), f("vy", d.vy), f("omega", d.omega), f("theta", d.theta);
-      f("fx", d.fx), f("fy", d.fy), f("torque", d.torque);
-      f("radius", d.radius), f("mass", d.mass), f("inv_mass", d.inv_mass), f("inv_inertia", d.inv_inertia);
-    }
-  } // namespace
-
-  void save(Checkpoint &c, const std::string &prefix, const DiscSystem &discs)
-  {
-    for_each_array(discs, [&](const char *name, const std::vector<double> &v) { c.put(prefix + name, v); });
-    c.put_integers(prefix + "soft", discs.soft);
-  }
-
-  void load(const Checkpoint &c, const std::string &prefix, DiscSystem &discs)
-  {
-    const std::size_t n = discs.size();
-    for_each_array(discs, [&](const char *name, std::vector<double> &v) { v = c.get_reals(prefix + name); });
-    discs.soft = c.get_integers<char>(prefix + "soft");
-    bool same_size = discs.soft.size() == n;
-    for_each_array(discs, [&](const char *, const std::vector<double> &v) { same_size = same_size && v.size() == n; });
-    if (!same_size)
-      throw InputError("the checkpoint holds another number of bodies than the scene (" + std::to_string(n) + ")");
-  }
-
-  void save(Checkpoint &c, const std::string &prefix, const Domain &domain)
-  {
-    c.put(prefix + "domain", std::vector<double>{domain.x_min, domain.x_max, domain.y_min, domain.y_max});
-  }
-
-  void load(const Checkpoint &c, const std::string &prefix, Domain &domain)
-  {
-    const auto &v = c.get_reals(prefix + "domain");
-    domain        = Domain{v.at(0), v.at(1), v.at(2), v.at(3)};
   }
 } // namespace softpack

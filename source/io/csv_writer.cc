@@ -46,7 +46,7 @@ namespace softpack
     out.flush();
   }
 
-  void CsvWriter::row(const std::initializer_list<double> values)
+  void CsvWriter::row(const std::vector<double> &values)
   {
     assert(values.size() == n_columns);
     bool first = true;

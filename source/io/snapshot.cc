@@ -134,42 +134,19 @@ namespace softpack
     }
   } // namespace
 
-  void write_snapshot(const std::string &path,
-                      const DiscSystem & d,
-                      const Domain &     domain,
+  void write_snapshot(const std::string &   path,
+                      const PackingState &  state,
                       const ContactNetwork &net,
-                      const NeighbourList & list,
-                      const double       time,
-                      const unsigned long step,
-                      const double       density,
-                      const std::string &parameters)
+                      const double          time,
+                      const unsigned long   step,
+                      const double          density,
+                      const std::string &   parameters)
   {
-    // Tangential springs that are loaded.
-    std::vector<unsigned int> hf, hs;
-    std::vector<double>       hx;
-    for (std::size_t p = 0; p < list.n_pairs(); ++p)
-      if (list.history[p] != 0)
-        {
-          hf.push_back(list.first[p]);
-          hs.push_back(list.second[p]);
-          hx.push_back(list.history[p]);
-        }
-    write_snapshot(path, d, domain, net, hf, hs, hx, time, step, density, parameters, SoftNodeState());
-  }
-
-  void write_snapshot(const std::string &path,
-                      const DiscSystem & d,
-                      const Domain &     domain,
-                      const ContactNetwork &net,
-                      const std::vector<std::uint32_t> &hf,
-                      const std::vector<std::uint32_t> &hs,
-                      const std::vector<double> &       hx,
-                      const double       time,
-                      const unsigned long step,
-                      const double       density,
-                      const std::string &parameters,
-                      const SoftNodeState &nodes)
-  {
+    const DiscSystem &   d      = state.discs;
+    const Domain &       domain = state.domain;
+    const SoftNodeState &nodes  = state.nodes;
+    const auto &hf = state.history_first, &hs = state.history_second;
+    const auto &hx = state.history;
     const std::string tmp = path + ".tmp";
     {
       dealii::HDF5::File file(tmp, dealii::HDF5::File::FileAccessMode::create);

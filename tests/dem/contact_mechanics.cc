@@ -52,7 +52,7 @@ namespace
     double t = 0, t_in = -1, t_out = -1, max_overlap = 0;
     for (int k = 0; k < 1000000 && t_out < 0; ++k)
       {
-        s.step();
+        s.step(0, 0);
         t += ts.step;
         const double overlap = 2 * r - (d.x[1] - d.x[0]);
         if (overlap > 0 && t_in < 0)
@@ -155,7 +155,7 @@ int main()
     double       worst = 0;
     for (int step = 1; step <= 200000; ++step)
       {
-        s.step();
+        s.step(0, 0);
         if (step % 1000 == 0)
           worst = std::max(worst, std::abs(energy() / e0 - 1));
       }

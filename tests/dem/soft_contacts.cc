@@ -69,7 +69,7 @@ namespace
             d.x[0] += 0.5 * step;
             d.x[last] -= 0.5 * step;
           }
-        solver.step();
+        solver.step(0, 0);
       }
     approach = target;
   }

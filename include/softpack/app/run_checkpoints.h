@@ -1,6 +1,6 @@
 #pragma once
 
-#include <softpack/io/checkpoint.h>
+#include <softpack/base/state_archive.h>
 
 #include <chrono>
 #include <optional>
@@ -37,16 +37,16 @@ namespace softpack
      * from this run's (the message names the first entry that differs). Step intervals count
      * on from the checkpoint's step.
      */
-    std::optional<Checkpoint> find();
+    std::optional<StateArchive> find();
 
     /** The run state a checkpoint holds. */
-    static RunState run_state(const Checkpoint &c);
+    static RunState run_state(const StateArchive &c);
 
     /** Whether a checkpoint is due after @p step (never at or after the last step). */
     bool due(unsigned long step, unsigned long last_step) const;
 
     /** Adds the run state and the parameters to @p c and writes it atomically. */
-    void write(Checkpoint &c, const RunState &s);
+    void write(StateArchive &c, const RunState &s);
 
     /** The run is over (its final state written): its checkpoint goes (and a temporary one a kill left). */
     void finished() const;

@@ -9,7 +9,7 @@
 
 namespace softpack
 {
-  class Checkpoint;
+  class StateArchive;
 
   /**
    * @brief Verlet list of disc pairs within contact distance plus a skin, built from a cell list
@@ -46,8 +46,8 @@ namespace softpack
     void set_history(std::uint32_t i, std::uint32_t j, double xi);
 
     /** Everything, under @p prefix, so that a restart rebuilds at the same steps. */
-    void save(Checkpoint &c, const std::string &prefix) const;
-    void load(const Checkpoint &c, const std::string &prefix);
+    void save(StateArchive &c, const std::string &prefix) const;
+    void load(const StateArchive &c, const std::string &prefix);
 
   private:
     std::vector<double> x_ref, y_ref; // positions at the last build, strained affinely since

@@ -3,6 +3,7 @@
 #include <softpack/analysis/contact_network.h>
 #include <softpack/contact/contact_law.h>
 #include <softpack/contact/neighbour_list.h>
+#include <softpack/dynamics/packing_solver.h>
 #include <softpack/scene/disc_system.h>
 #include <softpack/scene/domain.h>
 
@@ -11,8 +12,6 @@
 
 namespace softpack
 {
-  class Checkpoint;
-
   /**
    * @brief Explicit DEM of rigid discs between four walls: velocity Verlet, forces from the
    * contact law through a Verlet list, and an optional affine strain of the whole scene per step.
@@ -20,7 +19,7 @@ namespace softpack
    * Velocities are peculiar velocities (relative to the affine flow), as with LAMMPS' `remap x`:
    * the affine strain moves positions and walls, not velocities.
    */
-  class DemSolver
+  class DemSolver : public PackingSolver
   {
   public:
     DemSolver(DiscSystem &discs,
@@ -42,33 +41,41 @@ namespace softpack
      * One step; the scene is strained affinely about the domain centre at the given rates
      * (compression positive) over the step.
      */
-    void step(double strain_rate_x = 0, double strain_rate_y = 0);
+    void step(double strain_rate_x, double strain_rate_y) override;
 
-    double time_step() const { return dt; }
+    double time_step() const override { return dt; }
 
     /** Sum of the normal forces on each wall (left, right, bottom, top), from the last step. */
     const std::array<double, 4> &wall_forces() const { return wall_force; }
 
     /** σ_xx, σ_yy from the walls: mean wall force per unit wall length. */
-    double wall_stress_xx() const;
-    double wall_stress_yy() const;
+    double wall_stress_xx() const override;
+    double wall_stress_yy() const override;
 
     /** Affine stiffnesses dσ_xx/dε_x, dσ_yy/dε_y of the contacts (for the stress servo). */
-    double affine_stiffness_xx() const { return stiffness[0]; }
-    double affine_stiffness_yy() const { return stiffness[1]; }
+    double affine_stiffness_xx() const override { return stiffness[0]; }
+    double affine_stiffness_yy() const override { return stiffness[1]; }
 
     /** Kinetic energy (translation and rotation) of each disc. */
-    std::vector<double> kinetic_energies() const;
+    std::vector<double> kinetic_energies() const override;
 
     /** The force-bearing contacts now (overlap > 0 and normal force > 0). */
-    ContactNetwork network() const;
+    ContactNetwork network() const override;
+
+    const DiscSystem &bodies() const override { return discs; }
+    const Domain &    walls() const override { return domain; }
 
     /**
      * The whole state the next step needs (discs, domain, forces, neighbour list with its
      * histories and reference positions), under "dem/"; load() replaces initialise() on a restart.
      */
-    void save(Checkpoint &c) const;
-    void load(const Checkpoint &c);
+    void save(StateArchive &c) const override;
+    void load(const StateArchive &c) override;
+
+    /** Discs, walls and the loaded tangential springs, pair by pair. */
+    PackingState state() const override;
+
+    unsigned long n_list_builds() const override { return list.n_builds(); }
 
     NeighbourList &      neighbours() { return list; }
     const NeighbourList &neighbours() const { return list; }
@@ -82,6 +89,7 @@ namespace softpack
     double      alpha;
     double      dt;
     double      skin;
+    std::vector<std::uint32_t> every_disc; // what disc_integration moves
 
     NeighbourList list;
     // Per pair: force on the second disc, torques on the first and the second.

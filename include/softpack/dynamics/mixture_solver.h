@@ -1,8 +1,11 @@
 #pragma once
 
 #include <softpack/analysis/contact_network.h>
+#include <softpack/contact/body_pair_list.h>
 #include <softpack/contact/boundary_circle.h>
 #include <softpack/contact/contact_law.h>
+#include <softpack/contact/tangential_springs.h>
+#include <softpack/dynamics/packing_solver.h>
 #include <softpack/scene/disc_system.h>
 #include <softpack/scene/domain.h>
 #include <softpack/soft/soft_bodies.h>
@@ -14,36 +17,6 @@
 
 namespace softpack
 {
-  class Checkpoint;
-
-  /**
-   * @brief Bounding-circle broad phase over bodies: the pairs (i < j) whose bounding circles
-   * come within a skin, from a cell list in O(N), rebuilt only when some body may have moved or
-   * grown (bounding radius) by more than half the skin since the last build, affine strain
-   * included (as NeighbourList does for discs).
-   */
-  class BodyPairList
-  {
-  public:
-    std::vector<std::uint32_t> first, second;
-
-    void build(const std::vector<double> &x, const std::vector<double> &y, const std::vector<double> &r,
-               const Domain &domain, double skin);
-    bool needs_rebuild(const std::vector<double> &x, const std::vector<double> &y,
-                       const std::vector<double> &r) const;
-    void apply_affine(double s_x, double s_y, double c_x, double c_y);
-    std::size_t   n_pairs() const { return first.size(); }
-    unsigned long n_builds() const { return builds; }
-
-    void save(Checkpoint &c, const std::string &prefix) const;
-    void load(const Checkpoint &c, const std::string &prefix);
-
-  private:
-    std::vector<double> x_ref, y_ref, r_ref;
-    double              skin_length = 0, cutoff = 0, affine_strain = 0;
-    unsigned long       builds = 0;
-  };
-
   /**
    * @brief Explicit dynamics of a mixture of rigid discs and soft (finite-element) bodies
    * between four frictionless walls (doc/theory.md, "Soft contacts").
@@ -66,8 +39,13 @@ namespace softpack
    * Damping: −α m v on every disc and node (Rayleigh α), the contact dashpots (restitution), and
    * on the nodes of each soft body −α_int m (v − v_rigid), v_rigid the body's rigid motion
    * (translation and rotation), which damps the deformation modes only.
+   *
+   * The pieces, a file each: the broad phase (contact/body_pair_list.h), the tangential springs
+   * (contact/tangential_springs.h), the disc integration (dynamics/disc_integration.h); here the
+   * step and the forces (mixture_solver.cc), the contacts between bodies (mixture_contacts.cc),
+   * and what the state measures (mixture_measures.cc).
    */
-  class MixtureSolver
+  class MixtureSolver : public PackingSolver
   {
   public:
     struct Settings
@@ -91,42 +69,52 @@ namespace softpack
      * springs, broad phase, wall forces, the last contact records, timers), under "mixture/";
      * load() replaces initialise() on a restart.
      */
-    void save(Checkpoint &c) const;
-    void load(const Checkpoint &c);
+    void save(StateArchive &c) const override;
+    void load(const StateArchive &c) override;
 
     /** One velocity-Verlet step with an affine strain at the given rates (compression positive). */
-    void step(double strain_rate_x = 0, double strain_rate_y = 0);
+    void step(double strain_rate_x, double strain_rate_y) override;
 
-    double time_step() const { return s.time_step; }
+    double time_step() const override { return s.time_step; }
     const std::array<double, 4> &wall_forces() const { return wall_force; }
-    double wall_stress_xx() const;
-    double wall_stress_yy() const;
-    double affine_stiffness_xx() const { return stiffness[0]; }
-    double affine_stiffness_yy() const { return stiffness[1]; }
+    double wall_stress_xx() const override;
+    double wall_stress_yy() const override;
+    double affine_stiffness_xx() const override { return stiffness[0]; }
+    double affine_stiffness_yy() const override { return stiffness[1]; }
     /** Smallest J of the soft bodies at the last force evaluation (≤ 0: an inverted element). */
     double min_jacobian() const { return min_j; }
     std::size_t body_of_min_jacobian() const { return min_j_body; }
+    /** An inverted element, if there is one. */
+    std::string instability() const override;
 
     /** Per body: translational + rotational (disc) or Σ ½ m v² over nodes (soft). */
-    std::vector<double> kinetic_energies() const;
+    std::vector<double> kinetic_energies() const override;
 
     /** One contact per body pair (and per body–wall): total force, force-weighted point. */
-    ContactNetwork network() const;
+    ContactNetwork network() const override;
+
+    const DiscSystem &bodies() const override { return discs; }
+    const Domain &    walls() const override { return domain; }
+
+    /** Bodies, walls, the loaded disc–disc springs (the per-node ones are not kept) and the nodes. */
+    PackingState state() const override;
 
     /** Sphericity 4πA/L² of every soft body (in SoftBodies order). */
     std::vector<double> sphericities() const;
+    std::optional<SoftBodyMeasures> soft_measures() const override;
 
     /**
      * Deepest penetration of a soft boundary node into any other body (a disc, or the boundary
      * polygon of another soft body), and of a disc through a soft boundary segment, checked
      * against every other body (no broad phase): the no-pass-through check.
      */
-    double max_interpenetration() const;
+    double max_interpenetration() const override;
 
     /** Tangential springs (key, ξ) of the last step's contacts, grouped by body pair. */
-    std::vector<std::pair<std::uint64_t, double>> histories() const;
+    std::vector<std::pair<std::uint64_t, double>> histories() const { return springs.all(); }
 
     const BodyPairList &pairs() const { return list; }
+    unsigned long n_list_builds() const override { return list.n_builds(); }
     unsigned long n_node_contacts() const { return last_node_contacts; }
 
     /** Points of the midpoint rule along each boundary segment for soft–disc contacts (boundary_circle.h). */
@@ -134,6 +122,7 @@ namespace softpack
 
     /** Wall-clock seconds spent in: contacts, soft internal forces, hard walls+damping, integration. */
     std::array<double, 4> timers{};
+    std::vector<std::pair<std::string, double>> timings() const override;
 
   private:
     struct Record // one node (or disc–disc) contact, force by body `lo` on body `hi`
@@ -142,11 +131,7 @@ namespace softpack
       double x, y, fx, fy, fn, overlap;
     };
 
-    struct Spring // the tangential spring ξ of one contact point, carried from step to step
-    {
-      std::uint64_t key;
-      double        xi;
-    };
+    using Spring = TangentialSprings::Spring;
 
     /**
      * What the contacts of one chunk of body pairs add, in the order the serial loop would add
@@ -193,11 +178,8 @@ namespace softpack
     std::vector<double> bound_x, bound_y, bound_r; // bounding circles of all bodies
     BodyPairList        list;
     std::vector<double> nfx, nfy;                  // forces on soft nodes
-    // Tangential springs of the last step, pair after pair in the list's order: those of pair p
-    // are springs[spring_begin[p] .. spring_begin[p + 1]) (no search over all of them, no
-    // allocation per contact).
-    std::vector<Spring>        springs;
-    std::vector<std::uint32_t> spring_begin{0};
+    std::vector<std::uint32_t> rigid;              // the hard discs, which disc_integration moves
+    TangentialSprings   springs;                   // of the last step, pair after pair
     std::vector<ContactChunk>  chunks;
     std::vector<Record> records;
     std::array<double, 4> wall_force{};

@@ -1,7 +1,7 @@
 #pragma once
 
 #include <fstream>
-#include <initializer_list>
+#include <vector>
 #include <string>
 #include <vector>
 
@@ -20,7 +20,7 @@ namespace softpack
      */
     CsvWriter(const std::string &path, const std::vector<std::string> &columns, double last_kept);
 
-    void row(std::initializer_list<double> values);
+    void row(const std::vector<double> &values);
 
   private:
     std::ofstream out;

@@ -3,6 +3,7 @@
 #include <softpack/analysis/contact_network.h>
 #include <softpack/scene/disc_system.h>
 #include <softpack/scene/domain.h>
+#include <softpack/scene/packing_state.h>
 
 #include <cstdint>
 #include <string>
@@ -10,8 +11,6 @@
 
 namespace softpack
 {
-  class NeighbourList;
-
   /**
    * @brief A state saved in HDF5 (`final.h5`, checkpoints): bodies, walls, the contact network
    * with points and forces, and the tangential histories, so that a run can restart from it
@@ -30,44 +29,19 @@ namespace softpack
     std::string   parameters; // the prm text of the run that wrote it
   };
 
-  /** Writes atomically: to PATH.tmp, then renamed. */
-  void write_snapshot(const std::string &path,
-                      const DiscSystem & discs,
-                      const Domain &     domain,
-                      const ContactNetwork &network,
-                      const NeighbourList & neighbours,
-                      double             time,
-                      unsigned long      step,
-                      double             density,
-                      const std::string &parameters);
-
-  /** The nodes of the soft bodies of a mixture, for `final.h5` (group `soft_nodes`). */
-  struct SoftNodeState
-  {
-    std::vector<int>    body; // body id (as in `bodies`) of each node
-    std::vector<double> x, y, vx, vy;
-    std::vector<int>    boundary; // boundary node ids of one body's template, anticlockwise
-  };
-
   /**
-   * The same for a mixture: bodies (soft ones by their mass centroid, mean velocity and reference
-   * radius; their deformed area in `area`), the aggregated contact network, the tangential
-   * springs of disc–disc pairs (the per-node springs are not saved: a mixture cannot start from a
-   * final.h5; an interrupted one resumes from its checkpoint.h5),
-   * and the soft nodes.
+   * Writes a packing's state (bodies, walls, loaded disc–disc springs, soft nodes if any) and its
+   * contact network, atomically: to PATH.tmp, then renamed. The per-node springs of a mixture are
+   * not saved: a mixture cannot start from a final.h5; an interrupted one resumes from its
+   * checkpoint.h5.
    */
-  void write_snapshot(const std::string &path,
-                      const DiscSystem & discs,
-                      const Domain &     domain,
+  void write_snapshot(const std::string &   path,
+                      const PackingState &  state,
                       const ContactNetwork &network,
-                      const std::vector<std::uint32_t> &history_first,
-                      const std::vector<std::uint32_t> &history_second,
-                      const std::vector<double> &       history,
-                      double             time,
-                      unsigned long      step,
-                      double             density,
-                      const std::string &parameters,
-                      const SoftNodeState &nodes);
+                      double                time,
+                      unsigned long         step,
+                      double                density,
+                      const std::string &   parameters);
 
   /** Reads a snapshot; throws InputError if the file is missing or is not a softpack snapshot. */
   Snapshot read_snapshot(const std::string &path);

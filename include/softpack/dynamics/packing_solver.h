@@ -1,0 +1,77 @@
+#pragma once
+
+#include <softpack/analysis/contact_network.h>
+#include <softpack/scene/packing_state.h>
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace softpack
+{
+  class StateArchive;
+
+  /** @brief What a packing with soft bodies measures of them (none for hard discs). */
+  struct SoftBodyMeasures
+  {
+    std::size_t         n_bodies       = 0;
+    std::size_t         nodes_per_body = 0;
+    std::vector<double> sphericities; // 4πA/L² of each soft body
+  };
+
+  /**
+   * @brief What the compression protocol (app/compression_run.h) asks of a solver: a step under
+   * an affine strain rate, the wall stresses and the affine stiffness for the servo, the kinetic
+   * energies for the jamming criterion, the contact network for the measurements, its state in
+   * and out of a StateArchive, and a view of it for snapshots. The hard-disc solver and the
+   * mixture solver are two implementations; the loop does not know which it drives.
+   */
+  class PackingSolver
+  {
+  public:
+    virtual ~PackingSolver() = default;
+
+    /** One step; the scene is strained affinely about the domain centre (compression positive). */
+    virtual void   step(double strain_rate_x, double strain_rate_y) = 0;
+    virtual double time_step() const = 0;
+
+    /** σ_xx, σ_yy from the walls: mean wall force per unit wall length. */
+    virtual double wall_stress_xx() const = 0;
+    virtual double wall_stress_yy() const = 0;
+    /** Affine stiffnesses dσ_xx/dε_x, dσ_yy/dε_y (for the stress servo). */
+    virtual double affine_stiffness_xx() const = 0;
+    virtual double affine_stiffness_yy() const = 0;
+
+    /** The bodies (a soft one by its mass centroid, mean velocity and reference radius) and the walls. */
+    virtual const DiscSystem &bodies() const = 0;
+    virtual const Domain &    walls() const  = 0;
+
+    /** Kinetic energy of each body. */
+    virtual std::vector<double> kinetic_energies() const = 0;
+    /** The force-bearing contacts now, one per body pair or body–wall pair. */
+    virtual ContactNetwork network() const = 0;
+
+    /** A reason the state is not physical beyond what the network shows (an inverted element), or "". */
+    virtual std::string instability() const { return ""; }
+
+    /** The whole state the next step needs; load() replaces initialisation on a restart. */
+    virtual void save(StateArchive &archive) const = 0;
+    virtual void load(const StateArchive &archive) = 0;
+
+    /** The state a snapshot holds (bodies, walls, loaded springs, soft nodes). */
+    virtual PackingState state() const = 0;
+
+    /** The soft bodies' measures, if the packing has any. */
+    virtual std::optional<SoftBodyMeasures> soft_measures() const { return std::nullopt; }
+    /**
+     * Deepest penetration of a soft boundary through another body (the no-pass-through check),
+     * a length; 0 without soft bodies.
+     */
+    virtual double max_interpenetration() const { return 0; }
+
+    virtual unsigned long n_list_builds() const = 0;
+    /** Wall-clock seconds by part of the step (name, seconds), if the solver times them. */
+    virtual std::vector<std::pair<std::string, double>> timings() const { return {}; }
+  };
+} // namespace softpack

@@ -1,0 +1,107 @@
+#include <softpack/base/state_archive.h>
+#include <softpack/contact/body_pair_list.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace softpack
+{
+  void BodyPairList::build(const std::vector<double> &x, const std::vector<double> &y,
+                           const std::vector<double> &r, const Domain &domain, const double skin)
+  {
+    const std::size_t n     = x.size();
+    const double      r_max = n ? *std::max_element(r.begin(), r.end()) : 0;
+    skin_length             = skin;
+    cutoff                  = 2 * r_max + skin;
+    const int    nx = std::max(1, static_cast<int>(domain.width() / cutoff));
+    const int    ny = std::max(1, static_cast<int>(domain.height() / cutoff));
+    const double hx = domain.width() / nx, hy = domain.height() / ny;
+    std::vector<int> cell(n);
+    std::vector<std::uint32_t> start(std::size_t(nx) * ny + 1, 0), members(n);
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        const int cx = std::clamp(static_cast<int>((x[i] - domain.x_min) / hx), 0, nx - 1);
+        const int cy = std::clamp(static_cast<int>((y[i] - domain.y_min) / hy), 0, ny - 1);
+        ++start[(cell[i] = cy * nx + cx) + 1];
+      }
+    for (std::size_t c = 1; c < start.size(); ++c)
+      start[c] += start[c - 1];
+    {
+      std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+      for (std::size_t i = 0; i < n; ++i)
+        members[fill[cell[i]]++] = i;
+    }
+    first.clear();
+    second.clear();
+    std::vector<std::uint32_t> candidates;
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        candidates.clear();
+        const int cx = cell[i] % nx, cy = cell[i] / nx;
+        for (int b = std::max(0, cy - 1); b <= std::min(ny - 1, cy + 1); ++b)
+          for (int a = std::max(0, cx - 1); a <= std::min(nx - 1, cx + 1); ++a)
+            for (std::uint32_t k = start[b * nx + a]; k < start[b * nx + a + 1]; ++k)
+              {
+                const std::uint32_t j = members[k];
+                if (j <= i)
+                  continue;
+                const double dx = x[j] - x[i], dy = y[j] - y[i], d = r[i] + r[j] + skin;
+                if (dx * dx + dy * dy < d * d)
+                  candidates.push_back(j);
+              }
+        std::sort(candidates.begin(), candidates.end());
+        for (const auto j : candidates)
+          {
+            first.push_back(i);
+            second.push_back(j);
+          }
+      }
+    x_ref = x, y_ref = y, r_ref = r;
+    affine_strain = 0;
+    ++builds;
+  }
+
+  bool BodyPairList::needs_rebuild(const std::vector<double> &x, const std::vector<double> &y,
+                                   const std::vector<double> &r) const
+  {
+    if (x_ref.size() != x.size())
+      return true;
+    double worst = 0;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      worst = std::max(worst, std::hypot(x[i] - x_ref[i], y[i] - y_ref[i]) + std::max(0.0, r[i] - r_ref[i]));
+    return 2 * worst + affine_strain * cutoff > skin_length;
+  }
+
+  void BodyPairList::apply_affine(const double s_x, const double s_y, const double c_x, const double c_y)
+  {
+    for (std::size_t i = 0; i < x_ref.size(); ++i)
+      {
+        x_ref[i] = c_x + (x_ref[i] - c_x) * s_x;
+        y_ref[i] = c_y + (y_ref[i] - c_y) * s_y;
+      }
+    affine_strain += std::max(std::abs(1 - s_x), std::abs(1 - s_y));
+  }
+
+  void BodyPairList::save(StateArchive &c, const std::string &prefix) const
+  {
+    c.put_integers(prefix + "first", first);
+    c.put_integers(prefix + "second", second);
+    c.put(prefix + "x_ref", x_ref);
+    c.put(prefix + "y_ref", y_ref);
+    c.put(prefix + "r_ref", r_ref);
+    c.put(prefix + "scalars", std::vector<double>{skin_length, cutoff, affine_strain});
+    c.put_integer(prefix + "builds", builds);
+  }
+
+  void BodyPairList::load(const StateArchive &c, const std::string &prefix)
+  {
+    first        = c.get_integers<std::uint32_t>(prefix + "first");
+    second       = c.get_integers<std::uint32_t>(prefix + "second");
+    x_ref        = c.get_reals(prefix + "x_ref");
+    y_ref        = c.get_reals(prefix + "y_ref");
+    r_ref        = c.get_reals(prefix + "r_ref");
+    const auto s = c.get_reals(prefix + "scalars");
+    skin_length = s.at(0), cutoff = s.at(1), affine_strain = s.at(2);
+    builds = c.get_integer(prefix + "builds");
+  }
+} // namespace softpack

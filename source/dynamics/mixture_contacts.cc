@@ -1,0 +1,220 @@
+// The contacts between the bodies of a mixture (MixtureSolver): the narrow phase of each pair
+// of the broad phase — disc–disc, soft boundary against a disc, soft against soft — and the
+// penalty law with its tangential spring at each contact point.
+#include <softpack/contact/boundary_circle.h>
+#include <softpack/dynamics/mixture_solver.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace softpack
+{
+  ContactLaw MixtureSolver::law_with_stiffness(const double k_normal) const
+  {
+    ContactLaw law           = s.law;
+    law.normal_stiffness     = k_normal;
+    law.tangential_stiffness = s.law.tangential_stiffness / s.law.normal_stiffness * k_normal;
+    return law;
+  }
+
+  ContactLaw::Force MixtureSolver::spring_contact(ContactChunk &c, const std::uint64_t key, const ContactLaw &law,
+                                                  const double overlap, const double vn, const double vt,
+                                                  const double m_eff) const
+  {
+    // The pair's springs come in about the order of the last step: search on from the last
+    // one found, then from the pair's first.
+    double xi   = 0;
+    auto   find = [&](const std::size_t from, const std::size_t to) {
+      for (std::size_t k = from; k < to; ++k)
+        if (springs[k].key == key)
+          {
+            xi = springs[k].xi, c.cursor = k + 1;
+            return true;
+          }
+      return false;
+    };
+    if (!find(c.cursor, c.last_end))
+      find(c.last_begin, c.cursor);
+    const auto f = law.force(overlap, vn, vt, m_eff, s.time_step, xi);
+    c.springs.push_back({key, xi});
+    return f;
+  }
+
+  void MixtureSolver::node_against_disc(const std::size_t b, const std::size_t h, ContactChunk &c) const
+  {
+    // The boundary polygon of soft body b against the circle of disc h, integrated along each
+    // segment with a composite midpoint rule of `points_per_segment` points: a curved disc can
+    // bulge between two nodes, which a node-only check would not see. The geometry is
+    // boundary_circle's, shared with the implicit solver; the law, history and records are here.
+    constexpr unsigned int m = points_per_segment;
+    const std::size_t i = body_of_soft[b];
+    const double      r = discs.radius[h];
+    const int         lo = std::min<int>(i, h), hi = std::max<int>(i, h);
+    const double      sign = (int(i) == hi) ? 1 : -1; // records: force by lo on hi
+    ContactLaw  law;
+    std::size_t law_segment = std::size_t(-1);
+    boundary_circle::for_each_point_inside(
+      soft.shape(), soft.radius[b], soft.x, soft.y, soft.first_node(b), discs.x[h], discs.y[h], r, m,
+      [&](const boundary_circle::Point &p) {
+        const std::size_t ka = p.a, kc = p.c;
+        const double      w0 = p.w0, w1 = p.w1, nx = p.nx, ny = p.ny, tx = -ny, ty = nx;
+        const double      overlap = p.overlap, a = r - 0.5 * overlap;
+        const double vx = w0 * soft.vx[ka] + w1 * soft.vx[kc], vy = w0 * soft.vy[ka] + w1 * soft.vy[kc];
+        // Velocity of the boundary point relative to the disc's surface point under it.
+        const double rvx = vx - (discs.vx[h] - discs.omega[h] * a * ny);
+        const double rvy = vy - (discs.vy[h] + discs.omega[h] * a * nx);
+        const double m_pt  = (w0 * soft.mass[ka] + w1 * soft.mass[kc]);
+        const double m_eff = m_pt * discs.mass[h] / (m_pt + discs.mass[h]);
+        if (p.segment != law_segment) // one law per segment: its points share the stiffness
+          law = law_with_stiffness(s.line_stiffness * p.segment_length / m), law_segment = p.segment;
+        const auto f = spring_contact(c, spring_key::point(m * ka + p.q, int(h)), law, overlap, rvx * nx + rvy * ny,
+                                      rvx * tx + rvy * ty, m_eff);
+        const double fx = f.normal * nx + f.tangential * tx, fy = f.normal * ny + f.tangential * ty;
+        c.node_forces.push_back({std::uint32_t(ka), w0 * fx, w0 * fy});
+        c.node_forces.push_back({std::uint32_t(kc), w1 * fx, w1 * fy});
+        c.disc_forces.push_back({std::uint32_t(h), -fx, -fy, -a * f.tangential});
+        c.records.push_back({lo, hi, discs.x[h] + a * nx, discs.y[h] + a * ny, sign * fx, sign * fy, f.normal, overlap});
+        c.touched = true;
+      });
+  }
+
+  void MixtureSolver::nodes_against_segments(const std::size_t A, const std::size_t B, const double factor,
+                                             ContactChunk &c) const
+  {
+    // Nodes of soft body A against the boundary segments of soft body B.
+    const auto &tpl = soft.shape();
+    const std::size_t nb = tpl.boundary_nodes.size();
+    const std::size_t ia = body_of_soft[A], ib = body_of_soft[B];
+    const std::size_t oa = soft.first_node(A), ob = soft.first_node(B);
+    const int lo = std::min<int>(ia, ib), hi = std::max<int>(ia, ib);
+    const double reach_b = bound_r[ib] + 1e-3 * bound_r[ib], reach_a = bound_r[ia] + 1e-3 * bound_r[ia];
+    // Segments of B that reach into A's bounding circle.
+    thread_local std::vector<unsigned int> segments;
+    segments.clear();
+    for (std::size_t kb = 0; kb < nb; ++kb)
+      {
+        const std::size_t p = ob + tpl.boundary_nodes[kb], q = ob + tpl.boundary_nodes[(kb + 1) % nb];
+        double t, d2;
+        closest_on_segment(bound_x[ia], bound_y[ia], soft.x[p], soft.y[p], soft.x[q], soft.y[q], t, d2);
+        if (d2 < reach_a * reach_a)
+          segments.push_back(kb);
+      }
+    if (segments.empty())
+      return;
+    for (std::size_t ka = 0; ka < nb; ++ka)
+      {
+        const std::size_t k = oa + tpl.boundary_nodes[ka];
+        const double px = soft.x[k], py = soft.y[k];
+        if ((px - bound_x[ib]) * (px - bound_x[ib]) + (py - bound_y[ib]) * (py - bound_y[ib]) >= reach_b * reach_b)
+          continue;
+        // Closest segment of B.
+        double best = std::numeric_limits<double>::max(), best_s = 0;
+        unsigned int best_seg = 0;
+        for (const unsigned int kb : segments)
+          {
+            const std::size_t p = ob + tpl.boundary_nodes[kb], q = ob + tpl.boundary_nodes[(kb + 1) % nb];
+            double t, d2;
+            closest_on_segment(px, py, soft.x[p], soft.y[p], soft.x[q], soft.y[q], t, d2);
+            if (d2 < best)
+              best = d2, best_s = t, best_seg = kb;
+          }
+        const std::size_t p = ob + tpl.boundary_nodes[best_seg], q = ob + tpl.boundary_nodes[(best_seg + 1) % nb];
+        const double ex = soft.x[q] - soft.x[p], ey = soft.y[q] - soft.y[p];
+        // B's boundary runs anticlockwise: its outward normal is (e_y, −e_x)/|e|; only the sign
+        // of the gap matters.
+        if ((px - soft.x[p]) * ey - (py - soft.y[p]) * ex >= 0)
+          continue;
+        const double qx = soft.x[p] + best_s * ex, qy = soft.y[p] + best_s * ey;
+        const double overlap = std::sqrt(best);
+        if (overlap <= 0 || overlap > 0.5 * bound_r[ib])
+          continue;
+        const double nx = (qx - px) / overlap, ny = (qy - py) / overlap, tx = -ny, ty = nx;
+        const double w0 = 1 - best_s, w1 = best_s;
+        const double rvx = soft.vx[k] - (w0 * soft.vx[p] + w1 * soft.vx[q]);
+        const double rvy = soft.vy[k] - (w0 * soft.vy[p] + w1 * soft.vy[q]);
+        const double m_seg = w0 * soft.mass[p] + w1 * soft.mass[q];
+        const double m_eff = soft.mass[k] * m_seg / (soft.mass[k] + m_seg);
+        const auto   f     = spring_contact(
+          c, spring_key::point(k, int(ib)),
+          law_with_stiffness(factor * s.line_stiffness * soft.radius[A] * tpl.boundary_tributary_length[ka]), overlap,
+          rvx * nx + rvy * ny, rvx * tx + rvy * ty, m_eff);
+        const double fx = f.normal * nx + f.tangential * tx, fy = f.normal * ny + f.tangential * ty;
+        c.node_forces.push_back({std::uint32_t(k), fx, fy});
+        c.node_forces.push_back({std::uint32_t(p), -(w0 * fx), -(w0 * fy)});
+        c.node_forces.push_back({std::uint32_t(q), -(w1 * fx), -(w1 * fy)});
+        const double sign = (int(ia) == hi) ? 1 : -1; // the force on the node is by B on A
+        c.records.push_back({lo, hi, 0.5 * (px + qx), 0.5 * (py + qy), sign * fx, sign * fy, f.normal, overlap});
+        c.touched = true;
+      }
+  }
+
+  void MixtureSolver::ContactChunk::clear()
+  {
+    node_forces.clear();
+    disc_forces.clear();
+    stiffness_xx.clear();
+    stiffness_yy.clear();
+    records.clear();
+    springs.clear();
+    springs_end.clear();
+  }
+
+  void MixtureSolver::evaluate_pairs(const std::size_t begin, const std::size_t end, ContactChunk &c) const
+  {
+    const double k_n = s.law.normal_stiffness, e_star = s.soft_contact_modulus;
+    for (std::size_t p = begin; p < end; ++p)
+      {
+        c.last_begin = c.cursor = springs.begin(p);
+        c.last_end   = springs.end(p);
+        c.touched    = false;
+        const std::uint32_t i = list.first[p], j = list.second[p];
+        const int si = soft_index[i], sj = soft_index[j];
+        const double dx = bound_x[j] - bound_x[i], dy = bound_y[j] - bound_y[i];
+        const double r_sum = bound_r[i] + bound_r[j], d2 = dx * dx + dy * dy;
+        if (d2 < r_sum * r_sum)
+          {
+            if (si < 0 && sj < 0)
+              {
+                const double d = std::sqrt(d2), nx = dx / d, ny = dy / d, tx = -ny, ty = nx;
+                const double overlap = r_sum - d;
+                const double a_i = discs.radius[i] - 0.5 * overlap, a_j = discs.radius[j] - 0.5 * overlap;
+                const double spin = discs.omega[i] * a_i + discs.omega[j] * a_j;
+                const double rvx = discs.vx[j] - discs.vx[i] - spin * tx, rvy = discs.vy[j] - discs.vy[i] - spin * ty;
+                const double m_eff = discs.mass[i] * discs.mass[j] / (discs.mass[i] + discs.mass[j]);
+                const auto   f =
+                  spring_contact(c, spring_key::pair(i, j), s.law, overlap, rvx * nx + rvy * ny, rvx * tx + rvy * ty, m_eff);
+                const double fx = f.normal * nx + f.tangential * tx, fy = f.normal * ny + f.tangential * ty;
+                c.disc_forces.push_back({j, fx, fy, -a_j * f.tangential});
+                c.disc_forces.push_back({i, -fx, -fy, -a_i * f.tangential});
+                if (f.normal > 0)
+                  c.records.push_back(
+                    {int(i), int(j), discs.x[i] + a_i * nx, discs.y[i] + a_i * ny, fx, fy, f.normal, overlap});
+                c.stiffness_xx.push_back(k_n * d2 * nx * nx * nx * nx);
+                c.stiffness_yy.push_back(k_n * d2 * ny * ny * ny * ny);
+              }
+            else
+              {
+                if (si >= 0 && sj >= 0)
+                  {
+                    nodes_against_segments(si, sj, 0.5, c);
+                    nodes_against_segments(sj, si, 0.5, c);
+                  }
+                else if (si >= 0)
+                  node_against_disc(si, j, c);
+                else
+                  node_against_disc(sj, i, c);
+                if (c.touched)
+                  {
+                    // The servo's stiffness estimate: k_n in series with E* per soft body of the pair.
+                    const double k  = 1 / (1 / k_n + ((si >= 0) + (sj >= 0)) / e_star);
+                    const double nx = dx / std::sqrt(d2), ny = dy / std::sqrt(d2);
+                    c.stiffness_xx.push_back(k * d2 * nx * nx * nx * nx);
+                    c.stiffness_yy.push_back(k * d2 * ny * ny * ny * ny);
+                  }
+              }
+          }
+        c.springs_end.push_back(c.springs.size());
+      }
+  }
+} // namespace softpack
