@@ -6,7 +6,8 @@ if(NOT CMAKE_BUILD_TYPE MATCHES "^(Debug|Release)$")
   message(FATAL_ERROR "CMAKE_BUILD_TYPE must be Debug or Release (deal.II's Debian package has both)")
 endif()
 
-project(softpack CXX)
+project(softpack VERSION 0.4.0 LANGUAGES CXX)
+include(GNUInstallDirs)
 
 # One library with all the physics, one thin executable.
 file(GLOB_RECURSE SOFTPACK_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/*.cc)
@@ -14,9 +15,15 @@ list(REMOVE_ITEM SOFTPACK_SOURCES ${CMAKE_SOURCE_DIR}/source/main.cc)
 
 add_library(softpack_lib SHARED ${SOFTPACK_SOURCES})
 set_target_properties(softpack_lib PROPERTIES OUTPUT_NAME softpack)
-target_include_directories(softpack_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_include_directories(softpack_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_definitions(softpack_lib PRIVATE SOFTPACK_SCRIPTS_DIR="${CMAKE_SOURCE_DIR}/scripts")
 deal_ii_setup_target(softpack_lib)
+# deal_ii_setup_target makes deal.II's compile flags (warnings, -O2, ...) PUBLIC: keep them for the
+# targets of this tree, but do not export them; an installed softpack::softpack carries deal.II's
+# usage requirements only (cmake/softpackConfig.cmake.in), softpack_setup_target() adds the flags.
+get_target_property(_softpack_deal_ii_flags softpack_lib INTERFACE_COMPILE_OPTIONS)
+set_target_properties(softpack_lib PROPERTIES INTERFACE_COMPILE_OPTIONS "$<BUILD_INTERFACE:${_softpack_deal_ii_flags}>")
 # The soft-body force kernel fuses multiply-adds in its AVX2 / AVX-512 versions (-std=c++17
 # turns GCC's default contraction off); its three instruction-set versions are chosen at run time.
 set_source_files_properties(${CMAKE_SOURCE_DIR}/source/soft/soft_force_kernel.cc PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast")
@@ -24,6 +31,10 @@ set_source_files_properties(${CMAKE_SOURCE_DIR}/source/soft/soft_force_kernel.cc
 add_executable(softpack ${CMAKE_SOURCE_DIR}/source/main.cc)
 target_link_libraries(softpack softpack_lib)
 deal_ii_setup_target(softpack)
+
+# cmake --install build --prefix DIR: library, headers, executable, prm files, scripts and the
+# CMake package softpack::softpack (doc/framework.md).
+include(cmake/install.cmake)
 
 enable_testing()
 add_subdirectory(tests)
