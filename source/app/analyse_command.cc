@@ -3,6 +3,7 @@
 #include <softpack/analysis/quadrons.h>
 #include <softpack/app/commands.h>
 #include <softpack/base/input_error.h>
+#include <softpack/base/install_paths.h>
 #include <softpack/io/json_writer.h>
 #include <softpack/io/network_csv_reader.h>
 #include <softpack/io/snapshot.h>
@@ -289,7 +290,7 @@ namespace softpack
       {
         // The figures come from the project's matplotlib script (Debian's python3 and matplotlib,
         // installed by scripts/setup.sh); without them the analysis stands and says so.
-        const std::string script = std::string(SOFTPACK_SCRIPTS_DIR) + "/plot_analysis.py";
+        const std::string script = scripts_directory() + "/plot_analysis.py";
         const std::string command = "/usr/bin/python3 '" + script + "' '" + out_dir + "' > /dev/null 2>&1";
         if (std::filesystem::exists(script) && std::system(command.c_str()) == 0)
           std::printf("figures: %s/cell_order_distribution.png, quadron_pdf.png, h_hat_pdf.png, "
