@@ -1,0 +1,23 @@
+# softpack as a framework (doc/framework.md): the build tree installed into a fresh prefix
+# (framework/install, the fixture), then a small external project with find_package(softpack),
+# configured, built and run against that install. Label `framework`: `ctest -L framework`.
+find_program(SOFTPACK_NUMDIFF numdiff REQUIRED)
+set(_prefix ${CMAKE_CURRENT_BINARY_DIR}/prefix)
+# The jammed N = 1000 packing of the study (κ = 0.05, μ = 0.01), analysed by the installed softpack.
+set(_snapshot "${CMAKE_SOURCE_DIR}/doc/study/N1000/runs/soft_fraction=0.05/friction_coefficient=0.01/final.h5")
+
+add_test(NAME framework/install
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
+          ${_prefix} ${CMAKE_INSTALL_BINDIR} ${CMAKE_INSTALL_LIBDIR} ${CMAKE_INSTALL_INCLUDEDIR} ${CMAKE_INSTALL_DATADIR}
+          ${_snapshot}
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(framework/install PROPERTIES FIXTURES_SETUP softpack_install LABELS framework TIMEOUT 120)
+
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/external_project)
+add_test(NAME framework/external_project
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build_against_install.sh external_project
+          ${CMAKE_CURRENT_SOURCE_DIR}/external_project ${_prefix} ${CMAKE_BUILD_TYPE}
+          ${CMAKE_CURRENT_SOURCE_DIR}/external_project.output ${SOFTPACK_NUMDIFF}
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/external_project)
+set_tests_properties(framework/external_project PROPERTIES
+  FIXTURES_REQUIRED softpack_install LABELS framework TIMEOUT 300)

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# framework/external_project and framework/step-6: configure and build a project of its own
+# against the install of framework/install, run it, and compare its output with the reviewed one
+# (numdiff, as deal_ii_pickup_tests does).
+# Usage: build_against_install.sh NAME PROJECT_DIR PREFIX BUILD_TYPE EXPECTED NUMDIFF [SOFTPACK SNAPSHOT]
+#   NAME external_project: runs `app PREFIX`;
+#   NAME step-6: exports SNAPSHOT with SOFTPACK (the installed one), runs `step-6 network`.
+set -euo pipefail
+name=$1 project=$2 prefix=$3 build_type=$4 expected=$5 numdiff=$6 softpack=${7:-} snapshot=${8:-}
+unset SOFTPACK_SCRIPTS_DIR
+rm -rf build output network
+cmake -S "$project" -B build -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE="$build_type" > configure.log 2>&1 \
+  || { cat configure.log; exit 1; }
+cmake --build build -j1 > build.log 2>&1 || { cat build.log; exit 1; }
+case "$name" in
+  external_project)
+    build/app "$prefix" > output 2>&1 ;;
+  step-6)
+    "$softpack" export "$snapshot" network > export.log 2>&1 || { cat export.log; exit 1; }
+    build/step-6 network step-6.csv > output 2>&1 ;;
+  *) echo "unknown test $name"; exit 2 ;;
+esac
+cat output
+"$numdiff" -a 1e-6 -r 1e-8 -s ' \t\r\n=,:;<>[](){}^' "$expected" output > diff 2>&1 || { cat diff; exit 1; }
