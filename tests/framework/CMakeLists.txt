@@ -1,9 +1,11 @@
 # softpack as a framework (doc/framework.md): the build tree installed into a fresh prefix
-# (framework/install, the fixture), then a small external project with find_package(softpack),
-# configured, built and run against that install. Label `framework`: `ctest -L framework`.
+# (framework/install, the fixture), then a small external project and the tutorial step-6, each a
+# project of its own with find_package(softpack), configured, built and run against that install.
+# Label `framework`: `ctest -L framework`. The two builds compile against deal.II (≈ 20 s each).
 find_program(SOFTPACK_NUMDIFF numdiff REQUIRED)
 set(_prefix ${CMAKE_CURRENT_BINARY_DIR}/prefix)
-# The jammed N = 1000 packing of the study (κ = 0.05, μ = 0.01), analysed by the installed softpack.
+# The jammed N = 1000 packing of the study (κ = 0.05, μ = 0.01): analysed by the installed
+# softpack, and, exported to CSV by it, the input of step-6.
 set(_snapshot "${CMAKE_SOURCE_DIR}/doc/study/N1000/runs/soft_fraction=0.05/friction_coefficient=0.01/final.h5")
 
 add_test(NAME framework/install
@@ -13,11 +15,17 @@ add_test(NAME framework/install
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(framework/install PROPERTIES FIXTURES_SETUP softpack_install LABELS framework TIMEOUT 120)
 
-file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/external_project)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/external_project ${CMAKE_CURRENT_BINARY_DIR}/step-6)
 add_test(NAME framework/external_project
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build_against_install.sh external_project
           ${CMAKE_CURRENT_SOURCE_DIR}/external_project ${_prefix} ${CMAKE_BUILD_TYPE}
           ${CMAKE_CURRENT_SOURCE_DIR}/external_project.output ${SOFTPACK_NUMDIFF}
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/external_project)
-set_tests_properties(framework/external_project PROPERTIES
+add_test(NAME framework/step-6
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build_against_install.sh step-6
+          ${CMAKE_SOURCE_DIR}/tutorials/step-6 ${_prefix} ${CMAKE_BUILD_TYPE}
+          ${CMAKE_CURRENT_SOURCE_DIR}/step-6.output ${SOFTPACK_NUMDIFF} ${_prefix}/${CMAKE_INSTALL_BINDIR}/softpack
+          ${_snapshot}
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/step-6)
+set_tests_properties(framework/external_project framework/step-6 PROPERTIES
   FIXTURES_REQUIRED softpack_install LABELS framework TIMEOUT 300)
