@@ -11,6 +11,7 @@
 #include <softpack/base/progress.h>
 #include <softpack/base/state_archive.h>
 #include <softpack/contact/contact_law.h>
+#include <softpack/dynamics/gas_compression.h>
 #include <softpack/dynamics/jamming_criterion.h>
 #include <softpack/dynamics/packing_solver.h>
 #include <softpack/dynamics/stress_servo.h>
@@ -60,6 +61,10 @@ namespace softpack
           }
       return "";
     }
+
+    // Steps before the first contact at which a skipped contact-free stage lands: a margin for
+    // the round-off between sⁿ and n products, far below the neighbour skin.
+    constexpr unsigned long gas_margin = 10;
 
     double mean(const std::vector<double> &v)
     {
@@ -160,16 +165,50 @@ namespace softpack
     else
       paraview.write(solver.bodies(), network, run.time);
 
-    // The state of the last check that passed, to fall back on if the run goes unstable.
-    StateArchive  good;
-    solver.save(good);
-    unsigned long good_step = run.step;
-    double        good_time = run.time;
-
     double        time = run.time, rate_x = run.rate_x, rate_y = run.rate_y, max_rate = run.max_rate;
     unsigned long step = run.step;
     const unsigned long first_step = scene->first_step;
     const unsigned long last_step  = first_step + p.time_integration.max_steps;
+
+    // A gas at rest at the start: its contact-free compression in one go, to a few steps before
+    // the first contact (gas_compression.h). Not on a resume: the uninterrupted run skipped at
+    // its start only, and a resumed run must take the same steps.
+    unsigned long skipped = run.skipped_steps;
+    if (p.compression.skip_contact_free_stage && stress_control && !resumed &&
+        gas_compression::at_rest_without_contact(solver))
+      {
+        const double rx = servo.strain_rate(solver.wall_stress_xx(), solver.affine_stiffness_xx(), dt);
+        const double ry = servo.strain_rate(solver.wall_stress_yy(), solver.affine_stiffness_yy(), dt);
+        if (rx == ry && rx > 0 && rx * dt < 1)
+          {
+            const double        s         = 1 - rx * dt;
+            const unsigned long n_contact = gas_compression::steps_to_first_contact(solver.bodies(), solver.walls(), s);
+            skipped = std::min(n_contact > gas_margin ? n_contact - gas_margin : 0, last_step - step);
+            if (skipped > 0)
+              {
+                const double phi0 = metrics.phi;
+                solver.scale_gas(std::pow(s, double(skipped)));
+                step += skipped;
+                time += skipped * dt;
+                rate_x = rx, rate_y = ry;
+                max_rate = std::max(max_rate, rx);
+                network  = solver.network();
+                metrics  = compute_packing_metrics(network);
+                if (!testing)
+                  std::printf("contact-free stage: %lu steps in one go (phi %.4f -> %.4f), first contact in %lu steps\n",
+                              skipped, phi0, metrics.phi, n_contact - skipped);
+              }
+          }
+      }
+
+    // The state of the last check that passed, to fall back on if the run goes unstable.
+    StateArchive  good;
+    solver.save(good);
+    unsigned long good_step = step;
+    double        good_time = time;
+    // Where the stepping starts, for the rate of steps of the ETA.
+    const unsigned long stepping_from = step;
+    const double        stepping_wall = progress.elapsed();
     EtaEstimate   eta;
     std::string   stop_reason;
     while (step < last_step)
@@ -216,7 +255,8 @@ namespace softpack
 
         if (progress.due())
           {
-            const double steps_per_second = (step - first_step) / std::max(1e-9, progress.elapsed());
+            const double steps_per_second =
+              (step - stepping_from) / std::max(1e-9, progress.elapsed() - stepping_wall);
             const double pressure = 0.5 * (solver.wall_stress_xx() + solver.wall_stress_yy()) / sigma0;
             char         line[256];
             std::snprintf(line, sizeof line, "step %9lu  phi %.4f  sigma/sigma0 %.3f %.3f  KE/KE* %9.3g  z %.3f",
@@ -233,7 +273,7 @@ namespace softpack
           {
             StateArchive c;
             solver.save(c);
-            checkpoints.write(c, {step, time, rate_x, rate_y, max_rate, progress.elapsed(), paraview.frame_times()});
+            checkpoints.write(c, {step, time, rate_x, rate_y, max_rate, progress.elapsed(), paraview.frame_times(), skipped});
           }
       }
 
@@ -294,6 +334,7 @@ namespace softpack
     summary.add("kinetic_energy_threshold", jam.kinetic_energy_threshold);
     summary.add("friction_coefficient", p.contact.friction_coefficient);
     summary.add("contact_damping_ratio", ContactLaw::damping_ratio_from_restitution(p.contact.restitution));
+    summary.add("contact_free_steps_skipped", skipped);
     summary.add("time_step", dt);
     summary.add("critical_time_step", scene->critical_time_step);
     scene->add_details(summary);

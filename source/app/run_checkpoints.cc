@@ -110,6 +110,8 @@ namespace softpack
     s.max_rate        = c.get_real("run/max_rate");
     s.wall_seconds    = c.get_real("run/wall_seconds");
     s.paraview_frames = c.get_reals("run/paraview_frames");
+    // Checkpoints from before the skip of the contact-free stage have none.
+    s.skipped_steps = c.has("run/skipped_steps") ? c.get_integer("run/skipped_steps") : 0;
     return s;
   }
 
@@ -133,6 +135,7 @@ namespace softpack
     c.put("run/max_rate", s.max_rate);
     c.put("run/wall_seconds", s.wall_seconds);
     c.put("run/paraview_frames", s.paraview_frames);
+    c.put_integer("run/skipped_steps", s.skipped_steps);
     c.put_text("parameters", prm_text);
     write_checkpoint(c, file);
     last_written      = std::chrono::steady_clock::now();

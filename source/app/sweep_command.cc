@@ -3,6 +3,7 @@
 // are kept and skipped when the sweep is started again, and sweep.csv gathers every finished
 // run's summary.json and analysis.json into one table.
 #include <softpack/app/commands.h>
+#include <softpack/app/run_checkpoints.h>
 #include <softpack/base/input_error.h>
 #include <softpack/base/parameters.h>
 #include <softpack/io/json_writer.h>
@@ -23,6 +24,7 @@
 #include <map>
 #include <regex>
 #include <sstream>
+#include <thread>
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -239,6 +241,11 @@ namespace softpack
         r.directory = root + "/runs/" + r.name;
         overrides.emplace_back("Output directory", r.directory);
         overrides.emplace_back("Sweep/Entries", "");
+        // All cores (0) shared among the runs at once: each its share, at least one.
+        if (base.n_threads == 0)
+          overrides.emplace_back("Number of threads",
+                                 std::to_string(std::max(1u, std::thread::hardware_concurrency() /
+                                                               std::max(1u, base.sweep.parallel_runs))));
         r.prm_text = Parameters::with_overrides(prm_file, overrides);
         runs.push_back(r);
         more = false;
@@ -275,7 +282,8 @@ namespace softpack
       {
         const Run        &r       = runs[k];
         const std::string old_prm = r.directory + "/run.prm";
-        if (fs::exists(old_prm) && read_text(old_prm) != r.prm_text && fs::exists(status_file(r)))
+        if (fs::exists(old_prm) && fs::exists(status_file(r)) &&
+            !first_parameter_difference(read_text(old_prm), r.prm_text).empty())
           throw InputError(shown + ": the finished run '" + r.directory +
                            "' was made with other parameters than this file now gives it (compare its "
                            "run.prm): remove that directory to redo it, or choose another 'Output directory'");

@@ -251,6 +251,11 @@ namespace softpack
                       "Steps between two evaluations of the jamming criterion.");
     prm.declare_entry("Initial state", "", dealii::Patterns::Anything(),
                       "Empty: start from a random gas; otherwise a snapshot (final.h5) to start from.");
+    prm.declare_entry("Skip contact-free stage", "true", dealii::Patterns::Bool(),
+                      "true: while nothing touches and nothing moves (a gas at rest), the affine "
+                      "compression at the largest strain rate is a scaling of the body centres and the "
+                      "walls; it is taken in one go to a few steps before the first contact (doc/theory.md, "
+                      "\"Skipping the contact-free stage\"). false: step by step, as before.");
     prm.leave_subsection();
   }
 
@@ -266,6 +271,7 @@ namespace softpack
     exclude_rattlers_from_kinetic_energy = prm.get("Rattlers in kinetic energy") == "exclude";
     check_interval = prm.get_integer("Check interval");
     initial_state  = prm.get("Initial state");
+    skip_contact_free_stage = prm.get_bool("Skip contact-free stage");
     prm.leave_subsection();
   }
 
@@ -393,10 +399,9 @@ namespace softpack
                       "isotropic compression: a packing from a gas to jammed (SPEC §2); single grain: "
                       "one soft disc compressed by four walls (SPEC §7) or two plates (Single grain/Walls), "
                       "writes single_grain.csv or two_plates.csv.");
-    prm.declare_entry("Number of threads", "1", Integer(0, 1024),
-                      "Threads of the step loop (0: all cores). Results do not depend on it. Default 1: "
-                      "at N = 5000 hard discs two threads were measured slower than one on the 2-core "
-                      "machine (doc/performance.md).");
+    prm.declare_entry("Number of threads", "0", Integer(0, 1024),
+                      "Threads of the step loop (0: all cores). Results do not depend on it (the same "
+                      "bits on any number). In a sweep, 0 gives each of the Parallel runs its share of the cores.");
     ParticleParameters::declare_parameters(prm);
     ContactParameters::declare_parameters(prm);
     SoftMaterialParameters::declare_parameters(prm);

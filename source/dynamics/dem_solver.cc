@@ -61,6 +61,15 @@ namespace softpack
     disc_integration::kick(discs, every_disc, dt);
   }
 
+  void DemSolver::scale_gas(const double scale)
+  {
+    const AffineStep affine = AffineStep::scaling(domain, scale);
+    affine.apply(discs.x, discs.y);
+    affine.apply(domain);
+    list.build(discs, domain, skin);
+    compute_forces();
+  }
+
   void DemSolver::compute_forces()
   {
     const std::size_t n_pairs = list.n_pairs();

@@ -58,6 +58,13 @@ namespace softpack
     , cy(domain.centre_y())
   {}
 
+  AffineStep AffineStep::scaling(const Domain &domain, const double s)
+  {
+    AffineStep a(domain, 0, 0, 0);
+    a.sx = a.sy = s;
+    return a;
+  }
+
   void AffineStep::apply(std::vector<double> &x, std::vector<double> &y, const std::vector<std::uint32_t> &moved) const
   {
     parallel::for_each_chunk(moved.size(), point_chunk, [&](std::size_t, std::size_t b, std::size_t e) {

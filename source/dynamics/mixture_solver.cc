@@ -136,6 +136,26 @@ namespace softpack
     update_soft_bodies(); // mean velocities after the kick
     timers[3] += seconds_since(t2);
   }
+  void MixtureSolver::scale_gas(const double scale)
+  {
+    // Hard discs and walls scaled; each soft body moved rigidly with its centroid (not strained).
+    const AffineStep affine = AffineStep::scaling(domain, scale);
+    affine.apply(discs.x, discs.y, rigid);
+    const std::size_t nn = soft.shape().n_nodes();
+    for (std::size_t b = 0; b < soft.n_bodies(); ++b)
+      {
+        const std::size_t i  = body_of_soft[b], o = soft.first_node(b);
+        const double      dx = affine.cx + (discs.x[i] - affine.cx) * scale - discs.x[i];
+        const double      dy = affine.cy + (discs.y[i] - affine.cy) * scale - discs.y[i];
+        for (std::size_t k = o; k < o + nn; ++k)
+          soft.x[k] += dx, soft.y[k] += dy;
+      }
+    affine.apply(domain);
+    update_soft_bodies();
+    rebuild_pairs();
+    compute_forces();
+  }
+
   void MixtureSolver::rebuild_pairs()
   {
     const auto old_first = list.first, old_second = list.second;

@@ -18,6 +18,7 @@ namespace softpack
     double              time = 0, rate_x = 0, rate_y = 0, max_rate = 0;
     double              wall_seconds = 0;  // spent so far, by this process and those it resumes
     std::vector<double> paraview_frames;   // times of the frames written
+    unsigned long       skipped_steps = 0; // of the contact-free stage, taken in one go at the start
   };
 
   /**

@@ -106,6 +106,7 @@ namespace softpack
     bool        exclude_rattlers_from_kinetic_energy = true;
     unsigned int check_interval = 100; // steps between jamming checks
     std::string  initial_state;        // empty: random gas; else a snapshot to start from
+    bool         skip_contact_free_stage = true; // a gas at rest compressed in one go to its first contact
 
     static void declare_parameters(dealii::ParameterHandler &prm);
     void        parse_parameters(dealii::ParameterHandler &prm);
@@ -173,7 +174,7 @@ namespace softpack
   {
     std::string  output_directory = "output";
     std::string  scene            = "isotropic compression"; // or "single grain"
-    unsigned int n_threads        = 1; // 0: all cores
+    unsigned int n_threads        = 0; // 0: all cores
 
     ParticleParameters        particles;
     ContactParameters         contact;

@@ -72,6 +72,8 @@ namespace softpack
     void save(StateArchive &c) const override;
     void load(const StateArchive &c) override;
 
+    void scale_gas(double scale) override;
+
     /** Discs, walls and the loaded tangential springs, pair by pair. */
     PackingState state() const override;
 

@@ -39,6 +39,9 @@ namespace softpack
 
     AffineStep(const Domain &domain, double rate_x, double rate_y, double dt);
 
+    /** A scaling by @p s in x and y about the domain centre. */
+    static AffineStep scaling(const Domain &domain, double s);
+
     /** Positions x[k], y[k] of the listed points. */
     void apply(std::vector<double> &x, std::vector<double> &y, const std::vector<std::uint32_t> &moved) const;
     /** All points. */

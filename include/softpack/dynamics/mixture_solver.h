@@ -72,6 +72,8 @@ namespace softpack
     void save(StateArchive &c) const override;
     void load(const StateArchive &c) override;
 
+    void scale_gas(double scale) override;
+
     /** One velocity-Verlet step with an affine strain at the given rates (compression positive). */
     void step(double strain_rate_x, double strain_rate_y) override;
 

@@ -55,6 +55,13 @@ namespace softpack
     /** A reason the state is not physical beyond what the network shows (an inverted element), or "". */
     virtual std::string instability() const { return ""; }
 
+    /**
+     * n steps of a contact-free compression in one go (a gas at rest): the body centres and the
+     * walls scaled by @p scale about the domain centre, each body moved rigidly, then the lists and
+     * forces rebuilt (gas_compression.h).
+     */
+    virtual void scale_gas(double scale) = 0;
+
     /** The whole state the next step needs; load() replaces initialisation on a restart. */
     virtual void save(StateArchive &archive) const = 0;
     virtual void load(const StateArchive &archive) = 0;
