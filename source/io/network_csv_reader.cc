@@ -89,6 +89,8 @@ namespace softpack
         return long(v);
       }
 
+      unsigned int line(const std::size_t row) const { return lines[row]; }
+
       std::string where(const std::size_t row) const
       {
         return "'" + file + "', line " + std::to_string(lines[row]);
@@ -147,6 +149,9 @@ namespace softpack
                          ", which is not in '" + particles_file + "'");
       return it->second;
     };
+    // Each pair once: (i, j) and (j, i) are the same contact, and so is a particle's twice
+    // with one wall. The key is the pair of ids as the file gives them, the smaller first.
+    std::map<std::pair<long, long>, std::size_t> seen;
     for (std::size_t r = 0; r < c.size(); ++r)
       {
         const int  i = body(r, "i");
@@ -164,6 +169,18 @@ namespace softpack
           j = body(r, "j");
         if (i == j)
           throw InputError(c.where(r) + ": a particle in contact with itself");
+        {
+          const long id_i = c.integer(r, "i");
+          const std::pair<long, long> key =
+            jj < 0 ? std::make_pair(id_i, jj) : std::make_pair(std::min(id_i, jj), std::max(id_i, jj));
+          const auto [it, fresh] = seen.emplace(key, r);
+          if (!fresh)
+            throw InputError("'" + contacts_file + "', lines " + std::to_string(c.line(it->second)) + " and " +
+                             std::to_string(c.line(r)) + ": the contact between " +
+                             (jj < 0 ? "particle " + std::to_string(id_i) + " and wall " + std::to_string(jj) :
+                                       "particles " + std::to_string(key.first) + " and " + std::to_string(key.second)) +
+                             " is listed twice (one row per contact, in either order)");
+        }
         ContactNetwork::Contact k{i, j, c.number(r, "x"), c.number(r, "y"), c.number(r, "fx"), c.number(r, "fy"), 0, 0};
         const Vector2 xi{{net.bodies[i].x, net.bodies[i].y}};
         const Vector2 n = j >= 0 ? periodic.difference({{net.bodies[j].x, net.bodies[j].y}}, xi) :
