@@ -3,6 +3,7 @@
 #include <softpack/analysis/quadrons.h>
 #include <softpack/app/commands.h>
 #include <softpack/base/input_error.h>
+#include <softpack/base/output_directory.h>
 #include <softpack/io/json_writer.h>
 #include <softpack/io/network_csv_reader.h>
 #include <softpack/io/snapshot.h>
@@ -165,7 +166,7 @@ namespace softpack
         if (out_dir.empty())
           out_dir = ".";
       }
-    std::filesystem::create_directories(out_dir);
+    create_output_directory(out_dir);
 
     const CellNetwork  cn = build_cell_network(net, options);
     const QuadronSet   qs = compute_quadrons(cn);

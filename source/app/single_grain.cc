@@ -4,6 +4,7 @@
 // between a bottom and a top plate only, against Johnson's line-contact force.
 #include <softpack/app/scenes.h>
 #include <softpack/base/input_error.h>
+#include <softpack/base/output_directory.h>
 #include <softpack/base/parameters.h>
 #include <softpack/base/progress.h>
 #include <softpack/contact/line_contact.h>
@@ -36,7 +37,7 @@ namespace softpack
     grain.add_body(0, 0, R);
 
     const std::string dir = p.output_directory;
-    std::filesystem::create_directories(dir);
+    create_output_directory(dir);
 
     // Wall penalty per unit boundary length: k_n / D̄, so that a flat contact one diameter wide
     // has the disc contact's stiffness k_n (doc/theory.md). Integrated along the boundary faces.

@@ -4,6 +4,7 @@
 // run's summary.json and analysis.json into one table.
 #include <softpack/app/commands.h>
 #include <softpack/base/input_error.h>
+#include <softpack/base/output_directory.h>
 #include <softpack/base/parameters.h>
 #include <softpack/io/json_writer.h>
 
@@ -252,7 +253,7 @@ namespace softpack
             index[e] = 0;
       }
     const fs::path check_dir = fs::temp_directory_path() / ("softpack-sweep-" + std::to_string(getpid()));
-    fs::create_directories(check_dir);
+    create_output_directory(check_dir.string());
     for (const auto &r : runs)
       {
         const std::string check = (check_dir / "run.prm").string();
@@ -282,7 +283,7 @@ namespace softpack
         if (!fs::exists(status_file(r)))
           pending.push_back(k);
       }
-    fs::create_directories(root);
+    create_output_directory(root);
     const std::string table = root + "/sweep.csv";
     std::cout << "softpack sweep " << prm_file << ": " << runs.size() << " runs, " << runs.size() - pending.size()
               << " already finished, " << base.sweep.parallel_runs << " at a time; runs in " << root << "/runs"
@@ -304,7 +305,7 @@ namespace softpack
         while (next < pending.size() && running.size() < base.sweep.parallel_runs)
           {
             Run &r = runs[pending[next++]];
-            fs::create_directories(r.directory);
+            create_output_directory(r.directory);
             std::ofstream(r.directory + "/run.prm") << r.prm_text;
             running[start_child(r)] = {&r - runs.data(), clock::now()};
             std::cout << "  started  " << r.name << "  (" << r.directory << "/run.log)" << std::endl;

@@ -1,4 +1,5 @@
 #include <softpack/base/input_error.h>
+#include <softpack/base/output_directory.h>
 #include <softpack/io/network_csv.h>
 
 #include <filesystem>
@@ -9,7 +10,7 @@ namespace softpack
 {
   void write_network_csv(const ContactNetwork &net, const std::string &dir)
   {
-    std::filesystem::create_directories(dir);
+    create_output_directory(dir);
     std::ofstream p(dir + "/particles.csv"), c(dir + "/contacts.csv");
     if (!p || !c)
       throw InputError("cannot write into '" + dir + "'");
