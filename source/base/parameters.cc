@@ -1,4 +1,5 @@
 #include <softpack/base/input_error.h>
+#include <softpack/base/output_directory.h>
 #include <softpack/base/parameters.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -443,6 +444,10 @@ namespace softpack
     require_positive(time_integration.neighbour_skin, "Time integration/Neighbour skin", file);
     if (output_directory.empty())
       throw InputError(file + ": the entry 'Output directory' is empty: name a directory");
+    // Checked here, before a run starts, for every command that writes there (run, sweep).
+    if (const auto problem = output_directory_problem(output_directory); !problem.empty())
+      throw InputError(file + ": the entry 'Output directory' = '" + output_directory +
+                       "' cannot be a directory: " + problem);
     require_positive(soft_bodies.safety_factor, "Soft bodies/Safety factor", file);
     if (soft_bodies.mass_scaling != 0 && soft_bodies.mass_scaling < 1)
       {
@@ -470,6 +475,43 @@ namespace softpack
 
   namespace
   {
+    // deal.II follows `include FILE` (FILE relative to the working directory) without a limit:
+    // a file that includes itself, directly or through others, recursed until the stack ran out.
+    // The chain is followed here first, and a cycle refused.
+    void check_includes(const std::string &file_name, std::vector<std::string> &chain)
+    {
+      std::error_code   ec;
+      const std::string canonical = std::filesystem::weakly_canonical(file_name, ec).string();
+      for (const auto &f : chain)
+        if (f == canonical)
+          {
+            std::string cycle;
+            for (const auto &g : chain)
+              cycle += "'" + std::filesystem::path(g).filename().string() + "' includes ";
+            throw InputError(cycle + "'" + std::filesystem::path(file_name).filename().string() +
+                             "' again: parameter files must not include themselves");
+          }
+      if (chain.size() >= 32)
+        throw InputError("'" + file_name + "': more than 32 parameter files include one another");
+      chain.push_back(canonical);
+      std::ifstream in(file_name);
+      for (std::string line; std::getline(in, line);)
+        {
+          line = line.substr(0, line.find('#'));
+          const auto b = line.find_first_not_of(" \t"), e = line.find_last_not_of(" \t\r");
+          if (b == std::string::npos)
+            continue;
+          line = line.substr(b, e - b + 1);
+          if (line.rfind("include ", 0) == 0 || line.rfind("INCLUDE ", 0) == 0)
+            {
+              const std::string included = std::regex_replace(line.substr(8), std::regex("^\\s+"), "");
+              if (std::filesystem::is_regular_file(included, ec))
+                check_includes(included, chain);
+            }
+        }
+      chain.pop_back();
+    }
+
     // Declares every entry and reads the file into @p prm; a bad file becomes an InputError.
     void parse_file(ParameterHandler &prm, const std::string &file_name)
     {
@@ -481,6 +523,8 @@ namespace softpack
         if (!probe)
           throw InputError("the parameter file '" + file_name + "' cannot be read");
       }
+      std::vector<std::string> chain;
+      check_includes(file_name, chain);
       Parameters::declare_parameters(prm);
       try
         {
@@ -534,7 +578,16 @@ namespace softpack
     parse_file(prm, file_name);
 
     Parameters p;
-    p.parse_parameters(prm);
+    try
+      {
+        p.parse_parameters(prm);
+      }
+    catch (const dealii::ExceptionBase &e)
+      {
+        // A value its pattern let through that deal.II then cannot convert (1e-320: a subnormal
+        // number matches Patterns::Double, but get_double refuses it); the message names the entry.
+        throw InputError(shown + ": " + short_message(e.what()));
+      }
     p.check(shown);
     if (effective_prm)
       {
