@@ -13,8 +13,9 @@ namespace softpack
    * i,j,x,y,fx,fy, the force exerted by i on j, walls j = −1..−4), as another code writes it.
    *
    * Columns are found by name (others are ignored); ids may be any distinct integers. A missing
-   * column, a field that is not a finite number, a duplicate id or a contact naming an unknown
-   * particle throws InputError with the file and line. What the CSV does not hold is derived:
+   * column, a field that is not a finite number, a duplicate id, a contact naming an unknown
+   * particle, or a contact listed twice (the same pair in either order, a particle twice with one
+   * wall) throws InputError with the file and line(s). What the CSV does not hold is derived:
    * radius = √(area/π); normal force = f·n̂ with n̂ along the line of centres (to the contact point
    * for a wall), positive in compression; overlap 0. The domain is @p box if given, else the
    * periodic box, else the bounding box of the wall contact points on each side that has
