@@ -71,20 +71,6 @@ namespace softpack
         }
       return s + "}";
     }
-
-    /** A snapshot's indices are checked here: the analysis trusts them. */
-    void check_indices(const ContactNetwork &net, const std::string &source)
-    {
-      const int n = net.bodies.size();
-      for (std::size_t k = 0; k < net.contacts.size(); ++k)
-        {
-          const auto &c = net.contacts[k];
-          if (c.i < 0 || c.i >= n || c.j < -4 || c.j >= n || c.i == c.j)
-            throw InputError("'" + source + "': contact " + std::to_string(k) + " joins " + std::to_string(c.i) +
-                             " and " + std::to_string(c.j) + ", not two of its " + std::to_string(n) +
-                             " bodies or a body and a wall (-1..-4)");
-        }
-    }
   } // namespace
 
   int analyse_command(const std::vector<std::string> &args)
@@ -159,7 +145,6 @@ namespace softpack
 
     const ContactNetwork net =
       csv ? read_network_csv(particles, contacts, options.periodic, box) : read_snapshot(snapshot).network;
-    check_indices(net, csv ? contacts : snapshot);
     if (out_dir.empty())
       {
         out_dir = std::filesystem::path(csv ? particles : snapshot).parent_path().string();

@@ -6,7 +6,11 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <map>
+#include <sstream>
 
 namespace softpack
 {
@@ -27,110 +31,294 @@ namespace softpack
         g.write_dataset(name, v);
     }
 
-    template <typename T>
-    std::vector<T> read(const dealii::HDF5::Group &g, const std::string &name)
+    // HDF5's error stack off while it lives (no HDF5-DIAG lines on the terminal).
+    struct QuietHdf5
     {
-      const auto     n = g.get_attribute<unsigned int>(name + "_size");
-      std::vector<T> v = g.open_dataset(name).read<std::vector<T>>();
+      H5E_auto2_t handler = nullptr;
+      void *      data    = nullptr;
+      QuietHdf5()
+      {
+        H5Eget_auto2(H5E_DEFAULT, &handler, &data);
+        H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+      }
+      ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, handler, data); }
+    };
+
+    /** What makes a snapshot unusable; the message is completed by read_snapshot. */
+    struct Problem
+    {
+      std::string what;
+    };
+
+    void require(const bool ok, const std::string &what)
+    {
+      if (!ok)
+        throw Problem{what};
+    }
+
+    /** Closes an HDF5 identifier (file, group, dataset, attribute, type, space) when it goes. */
+    class Handle
+    {
+    public:
+      Handle(const hid_t id, herr_t (*close)(hid_t))
+        : id(id)
+        , close(close)
+      {}
+      Handle(Handle &&other)
+        : id(other.id)
+        , close(other.close)
+      {
+        other.id = -1;
+      }
+      Handle(const Handle &) = delete;
+      Handle &operator=(const Handle &) = delete;
+      ~Handle()
+      {
+        if (id >= 0)
+          close(id);
+      }
+      operator hid_t() const { return id; }
+      bool ok() const { return id >= 0; }
+
+    private:
+      hid_t id;
+      herr_t (*close)(hid_t);
+    };
+
+    // The snapshot is read with HDF5's C API, every object checked before it is read (a
+    // damaged file may have an attribute of another type or shape, or a dataset of another
+    // length than its size attribute says): deal.II's HDF5 classes, which wrote it, abort the
+    // program (MPI_Abort) when an exception passes while they are open.
+
+    /** A string attribute, fixed or variable length (deal.II and h5py write UTF-8 variable ones). */
+    std::string string_attribute(const hid_t object, const char *name)
+    {
+      require(H5Aexists(object, name) > 0, std::string("it has no attribute '") + name + "'");
+      const Handle a(H5Aopen(object, name, H5P_DEFAULT), H5Aclose);
+      require(a.ok(), std::string("its attribute '") + name + "' cannot be opened");
+      const Handle t(H5Aget_type(a), H5Tclose), space(H5Aget_space(a), H5Sclose);
+      require(t.ok() && space.ok() && H5Tget_class(t) == H5T_STRING && H5Sget_simple_extent_npoints(space) == 1,
+              std::string("its attribute '") + name + "' is not one string");
+      std::string value;
+      bool        ok = false;
+      if (H5Tis_variable_str(t) > 0)
+        {
+          char        *buffer = nullptr;
+          const Handle memory(H5Tcopy(H5T_C_S1), H5Tclose);
+          H5Tset_size(memory, H5T_VARIABLE);
+          H5Tset_cset(memory, H5Tget_cset(t));
+          ok = H5Aread(a, memory, &buffer) >= 0 && buffer;
+          if (ok)
+            value = buffer;
+          if (buffer)
+            H5free_memory(buffer);
+        }
+      else
+        {
+          const std::size_t size = H5Tget_size(t);
+          require(size > 0 && size < (std::size_t(1) << 30), std::string("its attribute '") + name + "' is damaged");
+          std::string buffer(size, '\0');
+          ok = H5Aread(a, t, buffer.data()) >= 0;
+          value = buffer.c_str();
+        }
+      require(ok, std::string("its attribute '") + name + "' cannot be read");
+      return value;
+    }
+
+    /** A numeric attribute holding one value. */
+    double number_attribute(const hid_t object, const std::string &name)
+    {
+      require(H5Aexists(object, name.c_str()) > 0, "it has no attribute '" + name + "'");
+      const Handle a(H5Aopen(object, name.c_str(), H5P_DEFAULT), H5Aclose);
+      require(a.ok(), "its attribute '" + name + "' cannot be opened");
+      const Handle t(H5Aget_type(a), H5Tclose), space(H5Aget_space(a), H5Sclose);
+      const auto   type_class = t.ok() ? H5Tget_class(t) : H5T_NO_CLASS;
+      require(space.ok() && (type_class == H5T_INTEGER || type_class == H5T_FLOAT) &&
+                H5Sget_simple_extent_npoints(space) == 1,
+              "its attribute '" + name + "' is not one number");
+      double value = 0;
+      require(H5Aread(a, H5T_NATIVE_DOUBLE, &value) >= 0, "its attribute '" + name + "' cannot be read");
+      return value;
+    }
+
+    /** A one-dimensional numeric dataset; @p size_attribute: its true length is in NAME_size. */
+    template <typename T>
+    std::vector<T> read_numbers(const hid_t group, const std::string &shown, const std::string &name,
+                                const hid_t memory_type, const bool size_attribute = true)
+    {
+      require(H5Lexists(group, name.c_str(), H5P_DEFAULT) > 0, "it has no dataset '" + shown + "'");
+      std::size_t n = 0;
+      if (size_attribute)
+        {
+          const double size = number_attribute(group, name + "_size");
+          require(size >= 0 && size <= 4e9 && size == std::floor(size),
+                  "its attribute '" + shown + "_size' is not a length");
+          n = std::size_t(size);
+        }
+      const Handle set(H5Dopen2(group, name.c_str(), H5P_DEFAULT), H5Dclose);
+      require(set.ok(), "its dataset '" + shown + "' cannot be opened");
+      const Handle t(H5Dget_type(set), H5Tclose), space(H5Dget_space(set), H5Sclose);
+      const auto   type_class = t.ok() ? H5Tget_class(t) : H5T_NO_CLASS;
+      require(type_class == H5T_INTEGER || type_class == H5T_FLOAT, "its dataset '" + shown + "' is not numeric");
+      hsize_t extent = 0;
+      require(space.ok() && H5Sget_simple_extent_ndims(space) == 1 &&
+                H5Sget_simple_extent_dims(space, &extent, nullptr) == 1,
+              "its dataset '" + shown + "' is not a list");
+      // A damaged extent must not make us allocate more than the file could hold.
+      const std::size_t element = H5Tget_size(t);
+      hsize_t           file_size = 0;
+      const Handle      file(H5Iget_file_id(group), H5Fclose);
+      require(element > 0 && file.ok() && H5Fget_filesize(file, &file_size) >= 0 && extent <= file_size / element,
+              "its dataset '" + shown + "' claims more values than the file holds");
+      if (!size_attribute)
+        n = extent;
+      // An empty list is written as one padding value.
+      require(extent == std::max<std::size_t>(n, 1),
+              "its dataset '" + shown + "' holds " + std::to_string(extent) + " values where its size says " +
+                std::to_string(n));
+      std::vector<T> v(extent);
+      require(H5Dread(set, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) >= 0,
+              "its dataset '" + shown + "' cannot be read");
       v.resize(n);
       return v;
     }
 
-    /**
-     * What makes @p path not a snapshot, or "" if its layout is complete. Checked with the C API
-     * first because deal.II's HDF5 objects abort the program (MPI_Abort) when an exception
-     * passes while they are open: a missing dataset must be found before they exist.
-     */
-    std::string string_attribute(const hid_t object, const char *name)
+    Handle open_group(const hid_t file, const std::string &name)
     {
-      const hid_t a = H5Aopen(object, name, H5P_DEFAULT), t = H5Aget_type(a);
-      std::string value;
-      if (H5Tis_variable_str(t) > 0)
-        {
-          char       *buffer = nullptr;
-          const hid_t memory = H5Tcopy(H5T_C_S1);
-          H5Tset_size(memory, H5T_VARIABLE);
-          H5Tset_cset(memory, H5Tget_cset(t)); // deal.II and h5py write UTF-8
-          if (H5Aread(a, memory, &buffer) >= 0 && buffer)
-            {
-              value = buffer;
-              H5free_memory(buffer);
-            }
-          H5Tclose(memory);
-        }
-      else
-        {
-          std::string buffer(H5Tget_size(t), '\0');
-          if (H5Aread(a, t, buffer.data()) >= 0)
-            value = buffer.c_str();
-        }
-      H5Tclose(t);
-      H5Aclose(a);
-      return value;
+      require(H5Lexists(file, name.c_str(), H5P_DEFAULT) > 0, "it has no group '" + name + "'");
+      Handle g(H5Gopen2(file, name.c_str(), H5P_DEFAULT), H5Gclose);
+      require(g.ok(), "its group '" + name + "' cannot be opened");
+      return g;
     }
 
-    std::string layout_problem(const std::string &path)
+    /** Every value of @p v finite (and, with @p positive, > 0). */
+    void require_finite(const std::vector<double> &v, const std::string &name, const bool positive = false)
     {
-      H5E_auto2_t handler;
-      void       *data;
-      H5Eget_auto2(H5E_DEFAULT, &handler, &data);
-      H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); // no HDF5-DIAG stack on the terminal
-      std::string problem;
-      if (H5Fis_hdf5(path.c_str()) <= 0)
-        problem = "it is not an HDF5 file";
-      else
-        {
-          const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-          auto attribute_ok = [](const hid_t object, const std::string &name, const bool string) {
-            if (H5Aexists(object, name.c_str()) <= 0)
-              return false;
-            const hid_t a = H5Aopen(object, name.c_str(), H5P_DEFAULT), t = H5Aget_type(a);
-            const bool  ok = (H5Tget_class(t) == H5T_STRING) == string;
-            H5Tclose(t);
-            H5Aclose(a);
-            return ok;
-          };
-          if (file < 0)
-            problem = "HDF5 cannot open it";
-          else if (!attribute_ok(file, "format", true))
-            problem = "it has no 'format' attribute";
-          else if (const auto f = string_attribute(file, "format"); f != format_name)
-            problem = "its format is '" + f + "', not '" + format_name + "'";
-          else
-            {
-              for (const char *a : {"time", "step", "density"})
-                if (problem.empty() && !attribute_ok(file, a, false))
-                  problem = std::string("it has no attribute '") + a + "'";
-              if (problem.empty() && !attribute_ok(file, "parameters", true))
-                problem = "it has no attribute 'parameters'";
-              if (problem.empty() && H5Lexists(file, "domain", H5P_DEFAULT) <= 0)
-                problem = "it has no dataset 'domain'";
-              const std::vector<std::pair<const char *, std::vector<const char *>>> groups = {
-                {"bodies", {"x", "y", "vx", "vy", "omega", "theta", "radius", "area", "soft"}},
-                {"contacts", {"i", "j", "x", "y", "fx", "fy", "normal_force", "overlap"}},
-                {"history", {"first", "second", "xi"}}};
-              for (const auto &g : groups)
-                {
-                  if (!problem.empty())
-                    break;
-                  if (H5Lexists(file, g.first, H5P_DEFAULT) <= 0)
-                    {
-                      problem = std::string("it has no group '") + g.first + "'";
-                      break;
-                    }
-                  const hid_t group = H5Gopen2(file, g.first, H5P_DEFAULT);
-                  for (const char *d : g.second)
-                    if (problem.empty() && (H5Lexists(group, d, H5P_DEFAULT) <= 0 ||
-                                            !attribute_ok(group, std::string(d) + "_size", false)))
-                      problem = std::string("it has no dataset '") + g.first + "/" + d + "' with its size";
-                  H5Gclose(group);
-                }
-            }
-          if (file >= 0)
-            H5Fclose(file);
-        }
-      H5Eset_auto2(H5E_DEFAULT, handler, data);
-      return problem;
+      for (std::size_t k = 0; k < v.size(); ++k)
+        if (!std::isfinite(v[k]) || (positive && !(v[k] > 0)))
+          {
+            std::ostringstream s;
+            s << "'" << name << "' [" << k << "] = " << v[k] << " is not a " << (positive ? "positive " : "")
+              << "finite number";
+            throw Problem{s.str()};
+          }
+    }
+
+    Snapshot read_layout(const std::string &path)
+    {
+      const QuietHdf5 quiet;
+      require(H5Fis_hdf5(path.c_str()) > 0, "it is not an HDF5 file");
+      const Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+      require(file.ok(), "HDF5 cannot open it");
+      require(H5Aexists(file, "format") > 0, "it has no 'format' attribute");
+      if (const auto f = string_attribute(file, "format"); f != format_name)
+        throw Problem{"its format is '" + f + "', not '" + format_name + "'"};
+
+      Snapshot s;
+      s.time                = number_attribute(file, "time");
+      const double step     = number_attribute(file, "step");
+      s.density             = number_attribute(file, "density");
+      s.parameters          = string_attribute(file, "parameters");
+      require(std::isfinite(s.time) && s.time >= 0, "its 'time' is not a time");
+      require(step >= 0 && step <= 1e18 && step == std::floor(step), "its 'step' is not a step number");
+      s.step = static_cast<unsigned long>(step);
+      require(std::isfinite(s.density) && s.density > 0, "its 'density' is not a positive number");
+      const auto dom = read_numbers<double>(file, "domain", "domain", H5T_NATIVE_DOUBLE, false);
+      require(dom.size() == 4, "its dataset 'domain' does not hold four numbers (x_min, x_max, y_min, y_max)");
+      require_finite(dom, "domain");
+      s.domain = Domain{dom[0], dom[1], dom[2], dom[3]};
+      require(s.domain.width() > 0 && s.domain.height() > 0, "its domain has no area");
+
+      {
+        const Handle b    = open_group(file, "bodies");
+        const auto   x    = read_numbers<double>(b, "bodies/x", "x", H5T_NATIVE_DOUBLE);
+        const std::size_t n = x.size();
+        auto         body = [&](const char *name) {
+          auto v = read_numbers<double>(b, std::string("bodies/") + name, name, H5T_NATIVE_DOUBLE);
+          require(v.size() == n, std::string("its dataset 'bodies/") + name + "' has " + std::to_string(v.size()) +
+                                   " values for " + std::to_string(n) + " bodies");
+          return v;
+        };
+        s.discs.resize(n);
+        s.discs.x     = x;
+        s.discs.y     = body("y");
+        s.discs.vx    = body("vx");
+        s.discs.vy    = body("vy");
+        s.discs.omega = body("omega");
+        s.discs.theta = body("theta");
+        const auto r  = body("radius");
+        const auto a  = body("area");
+        const auto soft = read_numbers<int>(b, "bodies/soft", "soft", H5T_NATIVE_INT);
+        require(soft.size() == n, "its dataset 'bodies/soft' has another length than 'bodies/x'");
+        for (const char *name : {"x", "y", "vx", "vy", "omega", "theta"})
+          require_finite(name == std::string("x") ? s.discs.x : name == std::string("y") ? s.discs.y :
+                         name == std::string("vx") ? s.discs.vx : name == std::string("vy") ? s.discs.vy :
+                         name == std::string("omega") ? s.discs.omega : s.discs.theta,
+                         std::string("bodies/") + name);
+        require_finite(r, "bodies/radius", true);
+        require_finite(a, "bodies/area", true);
+        for (std::size_t i = 0; i < n; ++i)
+          {
+            require(soft[i] == 0 || soft[i] == 1, "'bodies/soft' [" + std::to_string(i) + "] is not 0 or 1");
+            const auto &d = s.domain;
+            require(s.discs.x[i] >= d.x_min && s.discs.x[i] <= d.x_max && s.discs.y[i] >= d.y_min &&
+                      s.discs.y[i] <= d.y_max && r[i] < std::max(d.width(), d.height()),
+                    "body " + std::to_string(i) + " lies outside its domain");
+            s.discs.set_disc(i, r[i], s.density);
+            s.discs.soft[i] = char(soft[i]);
+            s.network.bodies.push_back({x[i], s.discs.y[i], a[i], r[i], soft[i] != 0});
+          }
+      }
+      s.network.domain = s.domain;
+
+      {
+        const Handle c  = open_group(file, "contacts");
+        const auto   ci = read_numbers<int>(c, "contacts/i", "i", H5T_NATIVE_INT);
+        const std::size_t m = ci.size();
+        auto         column = [&](const char *name) {
+          auto v = read_numbers<double>(c, std::string("contacts/") + name, name, H5T_NATIVE_DOUBLE);
+          require(v.size() == m, std::string("its dataset 'contacts/") + name + "' has " +
+                                   std::to_string(v.size()) + " values for " + std::to_string(m) + " contacts");
+          require_finite(v, std::string("contacts/") + name);
+          return v;
+        };
+        const auto cj = read_numbers<int>(c, "contacts/j", "j", H5T_NATIVE_INT);
+        require(cj.size() == m, "its dataset 'contacts/j' has another length than 'contacts/i'");
+        const auto cx = column("x"), cy = column("y"), fx = column("fx"), fy = column("fy");
+        const auto fn = column("normal_force"), ov = column("overlap");
+        const int  n  = s.network.bodies.size();
+        std::map<std::pair<int, int>, std::size_t> seen;
+        for (std::size_t k = 0; k < m; ++k)
+          {
+            const int i = ci[k], j = cj[k];
+            require(i >= 0 && i < n && j >= -4 && j < n && i != j,
+                    "contact " + std::to_string(k) + " joins " + std::to_string(i) + " and " + std::to_string(j) +
+                      ", not two of its " + std::to_string(n) + " bodies or a body and a wall (-1..-4)");
+            const auto key = j < 0 ? std::make_pair(i, j) : std::make_pair(std::min(i, j), std::max(i, j));
+            const auto [it, fresh] = seen.emplace(key, k);
+            require(fresh, "contacts " + std::to_string(it->second) + " and " + std::to_string(k) + " both join " +
+                             (j < 0 ? "body " + std::to_string(i) + " and wall " + std::to_string(j) :
+                                      "bodies " + std::to_string(key.first) + " and " + std::to_string(key.second)));
+            s.network.contacts.push_back({i, j, cx[k], cy[k], fx[k], fy[k], fn[k], ov[k]});
+          }
+      }
+
+      {
+        const Handle h   = open_group(file, "history");
+        s.history_first  = read_numbers<std::uint32_t>(h, "history/first", "first", H5T_NATIVE_UINT32);
+        s.history_second = read_numbers<std::uint32_t>(h, "history/second", "second", H5T_NATIVE_UINT32);
+        s.history        = read_numbers<double>(h, "history/xi", "xi", H5T_NATIVE_DOUBLE);
+        require(s.history_second.size() == s.history_first.size() && s.history.size() == s.history_first.size(),
+                "its datasets 'history/first', 'second' and 'xi' differ in length");
+        require_finite(s.history, "history/xi");
+        const std::size_t n = s.network.bodies.size();
+        for (std::size_t k = 0; k < s.history.size(); ++k)
+          require(s.history_first[k] < s.history_second[k] && s.history_second[k] < n,
+                  "its tangential history " + std::to_string(k) + " names the pair " +
+                    std::to_string(s.history_first[k]) + ", " + std::to_string(s.history_second[k]) +
+                    ", not two of its " + std::to_string(n) + " bodies in order");
+      }
+      return s;
     }
   } // namespace
 
@@ -242,63 +430,13 @@ namespace softpack
   {
     if (!std::filesystem::exists(path))
       throw InputError("the snapshot '" + path + "' does not exist");
-    if (const auto problem = layout_problem(path); !problem.empty())
-      throw InputError("'" + path + "' is not a softpack snapshot: " + problem);
-    Snapshot s;
     try
       {
-        dealii::HDF5::File file(path, dealii::HDF5::File::FileAccessMode::open);
-        if (file.get_attribute<std::string>("format") != format_name)
-          throw InputError("'" + path + "' is not a softpack snapshot");
-        s.time       = file.get_attribute<double>("time");
-        s.step       = static_cast<unsigned long>(file.get_attribute<double>("step"));
-        s.density    = file.get_attribute<double>("density");
-        s.parameters = file.get_attribute<std::string>("parameters");
-        const auto dom = file.open_dataset("domain").read<std::vector<double>>();
-        s.domain       = Domain{dom.at(0), dom.at(1), dom.at(2), dom.at(3)};
-
-        const auto b = file.open_group("bodies");
-        const auto x = read<double>(b, "x");
-        s.discs.resize(x.size());
-        s.discs.x      = x;
-        s.discs.y      = read<double>(b, "y");
-        s.discs.vx     = read<double>(b, "vx");
-        s.discs.vy     = read<double>(b, "vy");
-        s.discs.omega  = read<double>(b, "omega");
-        s.discs.theta  = read<double>(b, "theta");
-        const auto r   = read<double>(b, "radius");
-        const auto a   = read<double>(b, "area");
-        const auto soft = read<int>(b, "soft");
-        for (std::size_t i = 0; i < x.size(); ++i)
-          {
-            s.discs.set_disc(i, r.at(i), s.density);
-            s.discs.soft[i] = soft.at(i);
-            s.network.bodies.push_back({x[i], s.discs.y[i], a.at(i), r[i], soft[i] != 0});
-          }
-        s.network.domain = s.domain;
-
-        const auto c  = file.open_group("contacts");
-        const auto ci = read<int>(c, "i"), cj = read<int>(c, "j");
-        const auto cx = read<double>(c, "x"), cy = read<double>(c, "y");
-        const auto fx = read<double>(c, "fx"), fy = read<double>(c, "fy");
-        const auto fn = read<double>(c, "normal_force"), ov = read<double>(c, "overlap");
-        for (std::size_t k = 0; k < ci.size(); ++k)
-          s.network.contacts.push_back({ci[k], cj[k], cx.at(k), cy.at(k), fx.at(k), fy.at(k), fn.at(k), ov.at(k)});
-
-        const auto h     = file.open_group("history");
-        s.history_first  = read<unsigned int>(h, "first");
-        s.history_second = read<unsigned int>(h, "second");
-        s.history        = read<double>(h, "xi");
+        return read_layout(path);
       }
-    catch (const InputError &)
+    catch (const Problem &p)
       {
-        throw;
+        throw InputError("'" + path + "' is not a softpack snapshot: " + p.what);
       }
-    catch (const std::exception &e)
-      {
-        throw InputError("'" + path + "' is not a readable softpack snapshot (HDF5 layout of "
-                         "doc/user-guide.md expected)");
-      }
-    return s;
   }
 } // namespace softpack

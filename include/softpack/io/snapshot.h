@@ -69,6 +69,12 @@ namespace softpack
                       const std::string &parameters,
                       const SoftNodeState &nodes);
 
-  /** Reads a snapshot; throws InputError if the file is missing or is not a softpack snapshot. */
+  /**
+   * Reads a snapshot; throws InputError, naming the file and what is wrong, if it is missing or is
+   * not a complete softpack snapshot: an attribute or dataset missing or of another type or
+   * length, a value that is not finite (a radius or area not positive, a body outside its
+   * domain, a domain without area), a contact or tangential history that names a body it does not
+   * hold, a pair of bodies (or a body and a wall) in two contacts.
+   */
   Snapshot read_snapshot(const std::string &path);
 } // namespace softpack
