@@ -361,12 +361,10 @@ namespace softpack
     const std::string tmp = path + ".tmp";
     {
       dealii::HDF5::File file(tmp, dealii::HDF5::File::FileAccessMode::create);
-      file.set_attribute("format", format_name);
       file.set_attribute<int>("version", format_version);
       file.set_attribute<double>("time", time);
       file.set_attribute<double>("step", static_cast<double>(step));
       file.set_attribute<double>("density", density);
-      file.set_attribute("parameters", parameters);
       file.write_dataset("domain",
                          std::vector<double>{domain.x_min, domain.x_max, domain.y_min, domain.y_max});
 
@@ -422,6 +420,25 @@ namespace softpack
           write(g, "vy", nodes.vy);
           write(g, "boundary", nodes.boundary);
         }
+    }
+    // The two strings as fixed-length attributes (deal.II writes variable-length ones, kept in
+    // HDF5's global heap, and HDF5 1.10 reads a damaged heap reference out of bounds: SIGSEGV in
+    // H5HG_read, found by tests/fuzz/inputs). read_snapshot takes both kinds.
+    {
+      const QuietHdf5 quiet;
+      const Handle    file(H5Fopen(tmp.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose);
+      bool            ok = file.ok();
+      for (const auto &[name, text] : {std::pair<const char *, std::string>{"format", format_name},
+                                       std::pair<const char *, std::string>{"parameters", parameters}})
+        {
+          const Handle type(H5Tcopy(H5T_C_S1), H5Tclose), scalar(H5Screate(H5S_SCALAR), H5Sclose);
+          ok = ok && H5Tset_size(type, std::max<std::size_t>(1, text.size())) >= 0 &&
+               H5Tset_cset(type, H5T_CSET_UTF8) >= 0;
+          const Handle a(ok ? H5Acreate2(file, name, type, scalar, H5P_DEFAULT, H5P_DEFAULT) : -1, H5Aclose);
+          ok = ok && a.ok() && H5Awrite(a, type, text.empty() ? "" : text.data()) >= 0;
+        }
+      if (!ok)
+        throw InputError("cannot write the snapshot '" + tmp + "'");
     }
     std::filesystem::rename(tmp, path);
   }
