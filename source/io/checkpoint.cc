@@ -8,6 +8,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -58,29 +59,44 @@ namespace softpack
       require(ok, "cannot write the dataset '" + name + "'");
     }
 
+    /**
+     * A one-dimensional dataset of the class @p expected (float or integer) read as
+     * @p memory_type. What a damaged file may hold instead (another class, rank or type, an extent
+     * larger than the file) is refused before anything is allocated or read.
+     */
     template <typename T>
-    std::vector<T> read_dataset(const hid_t file, const std::string &name, const hid_t memory_type)
+    std::vector<T> read_dataset(const hid_t file, const std::string &name, const hid_t memory_type,
+                                const H5T_class_t expected)
     {
       require(H5Lexists(file, name.c_str(), H5P_DEFAULT) > 0, "it has no dataset '" + name + "'");
       const hid_t set = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
       require(set >= 0, "cannot open the dataset '" + name + "'");
-      const hid_t space = H5Dget_space(set);
-      hsize_t     n     = 0;
-      const bool  one_d = H5Sget_simple_extent_ndims(space) == 1;
-      if (one_d)
-        H5Sget_simple_extent_dims(space, &n, nullptr);
-      std::vector<T> v(n);
+      const hid_t space = H5Dget_space(set), type = H5Dget_type(set);
+      hsize_t     n = 0, file_size = 0;
+      const std::size_t element = type >= 0 ? H5Tget_size(type) : 0;
+      const bool  one_d = space >= 0 && H5Sget_simple_extent_ndims(space) == 1 &&
+                         H5Sget_simple_extent_dims(space, &n, nullptr) == 1;
+      const bool  typed = type >= 0 && H5Tget_class(type) == expected && element > 0 &&
+                         H5Fget_filesize(file, &file_size) >= 0 && n <= file_size / element;
+      std::vector<T> v(one_d && typed ? n : 0);
       T              dummy{};
-      const bool     ok = one_d && H5Dread(set, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, n ? v.data() : &dummy) >= 0;
-      H5Sclose(space);
+      const bool     ok = one_d && typed &&
+                      H5Dread(set, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, n ? v.data() : &dummy) >= 0;
+      if (type >= 0)
+        H5Tclose(type);
+      if (space >= 0)
+        H5Sclose(space);
       H5Dclose(set);
+      require(one_d, "the dataset '" + name + "' is not a list");
+      require(typed, "the dataset '" + name + "' is not a list of " +
+                       (expected == H5T_FLOAT ? "reals" : "integers") + " that the file can hold");
       require(ok, "cannot read the dataset '" + name + "'");
       return v;
     }
 
     std::string read_text(const hid_t file, const std::string &name)
     {
-      const auto bytes = read_dataset<char>(file, name, H5T_NATIVE_CHAR);
+      const auto bytes = read_dataset<char>(file, name, H5T_NATIVE_CHAR, H5T_INTEGER);
       return std::string(bytes.begin(), bytes.end());
     }
 
@@ -218,11 +234,20 @@ namespace softpack
     try
       {
         require(H5Aexists(file, "format") > 0, "it has no 'format' attribute");
-        const hid_t a = H5Aopen(file, "format", H5P_DEFAULT), t = H5Aget_type(a);
-        std::string format(H5Tget_class(t) == H5T_STRING && !H5Tis_variable_str(t) ? H5Tget_size(t) : 0, '\0');
-        const bool  ok = !format.empty() && H5Aread(a, t, format.data()) >= 0;
-        H5Tclose(t);
-        H5Aclose(a);
+        const hid_t a = H5Aopen(file, "format", H5P_DEFAULT);
+        const hid_t t = a >= 0 ? H5Aget_type(a) : -1, space = a >= 0 ? H5Aget_space(a) : -1;
+        // One fixed-length string, as write() makes it: anything else is not read (a damaged
+        // dataspace of many elements would overflow the buffer).
+        const bool  one = t >= 0 && space >= 0 && H5Tget_class(t) == H5T_STRING && H5Tis_variable_str(t) == 0 &&
+                         H5Sget_simple_extent_npoints(space) == 1 && H5Tget_size(t) > 0 && H5Tget_size(t) <= 1024;
+        std::string format(one ? H5Tget_size(t) : 0, '\0');
+        const bool  ok = one && H5Aread(a, t, format.data()) >= 0;
+        if (t >= 0)
+          H5Tclose(t);
+        if (space >= 0)
+          H5Sclose(space);
+        if (a >= 0)
+          H5Aclose(a);
         require(ok && format.c_str() == format_name, "its format is not '" + format_name + "'");
 
         std::istringstream index(read_text(file, "index"));
@@ -231,10 +256,17 @@ namespace softpack
           {
             require(line.size() > 2 && line[1] == ' ', "its index is damaged");
             const std::string name = line.substr(2);
+            require(!c.has(name), "its index names '" + name + "' twice");
             if (line[0] == 'r')
-              c.reals[name] = read_dataset<double>(file, name, H5T_NATIVE_DOUBLE);
+              {
+                auto &v = c.reals[name] = read_dataset<double>(file, name, H5T_NATIVE_DOUBLE, H5T_FLOAT);
+                // softpack saves finite states only: a NaN or an infinity is damage.
+                for (std::size_t k = 0; k < v.size(); ++k)
+                  require(std::isfinite(v[k]), "the dataset '" + name + "' holds a value that is not finite (at " +
+                                                 std::to_string(k) + ")");
+              }
             else if (line[0] == 'i')
-              c.integers[name] = read_dataset<std::int64_t>(file, name, H5T_NATIVE_INT64);
+              c.integers[name] = read_dataset<std::int64_t>(file, name, H5T_NATIVE_INT64, H5T_INTEGER);
             else if (line[0] == 't')
               c.texts[name] = read_text(file, name);
             else
