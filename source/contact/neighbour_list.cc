@@ -1,3 +1,4 @@
+#include <softpack/base/input_error.h>
 #include <softpack/contact/neighbour_list.h>
 #include <softpack/io/checkpoint.h>
 
@@ -6,6 +7,33 @@
 
 namespace softpack
 {
+  namespace
+  {
+    // Incidence lists: pairs of each disc in increasing pair order.
+    void incidence_lists(const std::vector<std::uint32_t> &first,
+                         const std::vector<std::uint32_t> &second,
+                         const std::size_t                 n,
+                         std::vector<std::uint32_t>       &incidence_offset,
+                         std::vector<std::uint32_t>       &incidence)
+    {
+      incidence_offset.assign(n + 1, 0);
+      for (std::size_t p = 0; p < first.size(); ++p)
+        {
+          ++incidence_offset[first[p] + 1];
+          ++incidence_offset[second[p] + 1];
+        }
+      for (std::size_t i = 1; i <= n; ++i)
+        incidence_offset[i] += incidence_offset[i - 1];
+      incidence.resize(2 * first.size());
+      std::vector<std::uint32_t> fill(incidence_offset.begin(), incidence_offset.end() - 1);
+      for (std::size_t p = 0; p < first.size(); ++p)
+        {
+          incidence[fill[first[p]]++]  = 2 * p;
+          incidence[fill[second[p]]++] = 2 * p + 1;
+        }
+    }
+  } // namespace
+
   void NeighbourList::build(const DiscSystem &discs, const Domain &domain, const double skin)
   {
     const std::size_t n     = discs.size();
@@ -79,22 +107,7 @@ namespace softpack
     second.swap(new_second);
     history.swap(new_history);
 
-    // Incidence lists: pairs of each disc in increasing pair order.
-    incidence_offset.assign(n + 1, 0);
-    for (std::size_t p = 0; p < first.size(); ++p)
-      {
-        ++incidence_offset[first[p] + 1];
-        ++incidence_offset[second[p] + 1];
-      }
-    for (std::size_t i = 1; i <= n; ++i)
-      incidence_offset[i] += incidence_offset[i - 1];
-    incidence.resize(2 * first.size());
-    std::vector<std::uint32_t> fill(incidence_offset.begin(), incidence_offset.end() - 1);
-    for (std::size_t p = 0; p < first.size(); ++p)
-      {
-        incidence[fill[first[p]]++]  = 2 * p;
-        incidence[fill[second[p]]++] = 2 * p + 1;
-      }
+    incidence_lists(first, second, n, incidence_offset, incidence);
 
     x_ref         = discs.x;
     y_ref         = discs.y;
@@ -163,7 +176,28 @@ namespace softpack
     x_ref            = c.get_reals(prefix + "x_ref");
     y_ref            = c.get_reals(prefix + "y_ref");
     const auto s     = c.get_reals(prefix + "scalars");
-    skin_length = s.at(0), cutoff = s.at(1), affine_strain = s.at(2);
+    if (s.size() != 3)
+      throw InputError("the checkpoint's neighbour list '" + prefix + "' is damaged (not three scalars)");
+    skin_length = s[0], cutoff = s[1], affine_strain = s[2];
     builds = c.get_integer(prefix + "builds");
+
+    // A damaged checkpoint must not send the step loop out of its arrays: the list is what
+    // build() makes of some positions (pairs in order within the discs, the incidence lists
+    // that follow from them), or it is refused.
+    const std::size_t n  = x_ref.size();
+    bool              ok = y_ref.size() == n && second.size() == first.size() && history.size() == first.size() &&
+                         skin_length > 0 && cutoff > 0;
+    for (std::size_t p = 0; ok && p < first.size(); ++p)
+      ok = first[p] < second[p] && second[p] < n &&
+           (p == 0 || std::make_pair(first[p - 1], second[p - 1]) < std::make_pair(first[p], second[p]));
+    if (ok)
+      {
+        std::vector<std::uint32_t> offset, inc;
+        incidence_lists(first, second, n, offset, inc);
+        ok = offset == incidence_offset && inc == incidence;
+      }
+    if (!ok)
+      throw InputError("the checkpoint's neighbour list '" + prefix + "' is damaged (its pairs or incidence "
+                       "lists are not those of " + std::to_string(n) + " discs)");
   }
 } // namespace softpack
