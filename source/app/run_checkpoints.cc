@@ -49,6 +49,56 @@ namespace softpack
       return key.rfind("Checkpoint/", 0) == 0 || key == "Output directory" || key == "Number of threads" ||
              key == "Output/Progress interval" || key == "Output/Testing";
     }
+    /**
+     * The lengths the solvers' load functions take for granted, checked before they run: a
+     * checkpoint of other shapes (damaged, or made by another version) is refused here with
+     * its entry named, where load() would index past an array or throw std::out_of_range.
+     * An entry that is absent is left to load(), which names it. This belongs with the solvers'
+     * load (dynamics/, io/checkpoint.cc load(Domain)); it is here until their checkpoint code is
+     * reorganised, and goes there with it.
+     */
+    void check_shapes(const Checkpoint &c)
+    {
+      auto length = [&](const std::string &name) -> long {
+        if (!c.has(name))
+          return -1;
+        try
+          {
+            return c.get_reals(name).size();
+          }
+        catch (const InputError &)
+          {
+            return c.get_integers<std::int64_t>(name).size();
+          }
+      };
+      auto fixed = [&](const std::string &name, const long n) {
+        if (const long m = length(name); m >= 0 && m != n)
+          throw InputError("the checkpoint entry '" + name + "' holds " + std::to_string(m) + " values, not " +
+                           std::to_string(n));
+      };
+      auto same = [&](const std::string &name, const std::string &as) {
+        const long m = length(name), n = length(as);
+        if (m >= 0 && n >= 0 && m != n)
+          throw InputError("the checkpoint entry '" + name + "' holds " + std::to_string(m) + " values where '" + as +
+                           "' holds " + std::to_string(n));
+      };
+      fixed("domain", 4);
+      for (const std::string solver : {"dem/", "mixture/"})
+        {
+          fixed(solver + "wall_force", 4);
+          fixed(solver + "stiffness", 2);
+          fixed(solver + "list/scalars", 3);
+        }
+      fixed("mixture/timers", 4);
+      for (const char *name : {"dem/pair_fx", "dem/pair_fy", "dem/pair_tq_first", "dem/pair_tq_second"})
+        same(name, "dem/list/first");
+      same("mixture/history_xi", "mixture/history_key");
+      for (const char *name : {"mixture/records/hi", "mixture/records/x", "mixture/records/y", "mixture/records/fx",
+                               "mixture/records/fy", "mixture/records/fn", "mixture/records/overlap"})
+        same(name, "mixture/records/lo");
+      for (const char *name : {"mixture/bound_x", "mixture/bound_y", "mixture/bound_r"})
+        same(name, "discs/x");
+    }
   } // namespace
 
   std::string first_parameter_difference(const std::string &saved, const std::string &current)
@@ -88,6 +138,7 @@ namespace softpack
         c = Checkpoint::read(file);
         c.get_text("parameters");
         run_state(c);
+        check_shapes(c);
       }
     catch (const InputError &e)
       {
