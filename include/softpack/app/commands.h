@@ -5,6 +5,14 @@
 
 namespace softpack
 {
+  /**
+   * The softpack program: @p args are its arguments (without the program's name). Dispatches to
+   * the commands below and maps what ends them to the exit code: 0 done, 2 bad input (InputError:
+   * one line "softpack: error: ..." on stderr), 3 a run stopped (RunAborted), 1 an internal error
+   * (any other exception: a bug), 2 with the usage for arguments it does not understand.
+   */
+  int main_command(const std::vector<std::string> &args);
+
   /** `softpack run FILE.prm`: the scene the file describes; returns the exit code. */
   int run_command(const std::string &prm_file);
 
