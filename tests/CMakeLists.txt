@@ -9,6 +9,7 @@ add_subdirectory(quasistatic)
 add_subdirectory(analysis)
 add_subdirectory(sweep)
 add_subdirectory(tutorials)
+add_subdirectory(fuzz)
 
 # Every parameter file a user is given must parse.
 file(GLOB _prm_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/prm/*.prm ${CMAKE_SOURCE_DIR}/tutorials/*/*.prm)
