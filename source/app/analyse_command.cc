@@ -4,6 +4,7 @@
 #include <softpack/app/commands.h>
 #include <softpack/base/input_error.h>
 #include <softpack/base/install_paths.h>
+#include <softpack/base/output_directory.h>
 #include <softpack/io/json_writer.h>
 #include <softpack/io/network_csv_reader.h>
 #include <softpack/io/snapshot.h>
@@ -70,20 +71,6 @@ namespace softpack
           s += b;
         }
       return s + "}";
-    }
-
-    /** A snapshot's indices are checked here: the analysis trusts them. */
-    void check_indices(const ContactNetwork &net, const std::string &source)
-    {
-      const int n = net.bodies.size();
-      for (std::size_t k = 0; k < net.contacts.size(); ++k)
-        {
-          const auto &c = net.contacts[k];
-          if (c.i < 0 || c.i >= n || c.j < -4 || c.j >= n || c.i == c.j)
-            throw InputError("'" + source + "': contact " + std::to_string(k) + " joins " + std::to_string(c.i) +
-                             " and " + std::to_string(c.j) + ", not two of its " + std::to_string(n) +
-                             " bodies or a body and a wall (-1..-4)");
-        }
     }
   } // namespace
 
@@ -159,14 +146,13 @@ namespace softpack
 
     const ContactNetwork net =
       csv ? read_network_csv(particles, contacts, options.periodic, box) : read_snapshot(snapshot).network;
-    check_indices(net, csv ? contacts : snapshot);
     if (out_dir.empty())
       {
         out_dir = std::filesystem::path(csv ? particles : snapshot).parent_path().string();
         if (out_dir.empty())
           out_dir = ".";
       }
-    std::filesystem::create_directories(out_dir);
+    create_output_directory(out_dir);
 
     const CellNetwork  cn = build_cell_network(net, options);
     const QuadronSet   qs = compute_quadrons(cn);
