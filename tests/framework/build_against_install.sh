@@ -8,13 +8,15 @@
 set -euo pipefail
 name=$1 project=$2 prefix=$3 build_type=$4 expected=$5 numdiff=$6 softpack=${7:-} snapshot=${8:-}
 unset SOFTPACK_SCRIPTS_DIR
-rm -rf build output network
+rm -rf build output network run
 cmake -S "$project" -B build -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE="$build_type" > configure.log 2>&1 \
   || { cat configure.log; exit 1; }
 cmake --build build -j1 > build.log 2>&1 || { cat build.log; exit 1; }
 case "$name" in
   external_project)
-    build/app "$prefix" > output 2>&1 ;;
+    # In a folder of its own: the program reads prm/hard_discs.prm, whose Output directory
+    # 'output/hard_discs' must not be refused for the file 'output' this script writes.
+    mkdir -p run && (cd run && ../build/app "$prefix") > output 2>&1 ;;
   step-6)
     "$softpack" export "$snapshot" network > export.log 2>&1 || { cat export.log; exit 1; }
     build/step-6 network step-6.csv > output 2>&1 ;;
