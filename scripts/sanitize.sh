@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# softpack under AddressSanitizer and UndefinedBehaviorSanitizer: a Debug build in
+# build-sanitize/ (-fsanitize=address,undefined -fno-omit-frame-pointer), then the fast tests.
+# Any report ends its test with a non-zero status, so the run is clean only if every test passes.
+# Usage: scripts/sanitize.sh [ctest arguments...]   (environment: BUILD_DIR, default build-sanitize;
+#        JOBS, default 2; SANITIZE_TESTS and SANITIZE_EXCLUDE, ctest -R and -E regexes replacing
+#        the fast selection below)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build_dir="${BUILD_DIR:-build-sanitize}"
+jobs="${JOBS:-2}"
+
+# Only softpack is instrumented: deal.II, Trilinos, TBB, Boost, HDF5 and Open MPI are Debian's
+# shared libraries, built without sanitizers. ASan still sees every allocation and every access
+# made by softpack's code (its own and the templates it instantiates from deal.II's headers).
+# -fno-sanitize-recover: undefined behaviour aborts the test instead of printing and going on.
+flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
+mkdir -p "$build_dir"
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Debug \
+  -DCMAKE_CXX_FLAGS="$flags" \
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" > "$build_dir/configure.log" 2>&1 \
+  || { cat "$build_dir/configure.log"; exit 1; }
+start=$(date +%s)
+cmake --build "$build_dir" -j"$jobs"
+built=$(date +%s)
+echo "sanitize: build $((built - start)) s"
+
+# detect_leaks=0: LeakSanitizer reports at exit what deal.II, TBB, Open MPI (hwloc, PMIx) and
+# Trilinos allocate once at load time and never free; those reports are not softpack's and do
+# not end in softpack's code, so leak checking is left off rather than suppressed library by
+# library. Use-after-free, overflows and double frees (what ASan is for here) are all reported.
+# abort_on_error / halt_on_error: a report makes the test fail. The forked cases of
+# tests/fuzz/inputs get more time (SOFTPACK_FUZZ_TIMEOUT): the Debug build with ASan runs a
+# case about 10 times slower.
+export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:halt_on_error=1:detect_stack_use_after_return=0:${ASAN_OPTIONS:-}"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
+export SOFTPACK_FUZZ_TIMEOUT="${SOFTPACK_FUZZ_TIMEOUT:-120}"
+
+# The fast tests, by measurement (doc/performance.md, "Sanitizers"): those that take at most about
+# 4 min each in this build (21 s to 2 min in Release), 33 tests in about 14 min on 2 shared cores.
+# Left out: the long runs (soft contacts, the mixtures, the packing physics, the restarts, the
+# sweeps, tutorials step-3 and step-5), 1-3 min each in Release and about ten times that here;
+# they exercise the solvers and readers that the fast tests run. Also left out, though they run
+# clean under the sanitizers: three tests whose reference output is a Release build's to a
+# precision that a build at -O0 does not reproduce: without optimisation GCC fuses no multiply-adds
+# in the soft-force kernel (0 FMA instructions against 840 in Release), which moves the explicit
+# single grain by 4e-5 (soft/single_grain, and quasistatic/implicit_solver, which compares with
+# it and prints one more Newton residual, 8e-13), and the unstable run of
+# input/single_grain_unstable_step to other values after its blow-up.
+fast="${SANITIZE_TESTS:-^(validate/|dem/contact_mechanics|run/compression_small|input/|material/|soft/(soft_body_template|locking)|analysis/|fuzz/|tutorials/step-(1|2|4)\.)}"
+not_here="${SANITIZE_EXCLUDE:-^input/single_grain_unstable_step}"
+cd "$build_dir"
+ctest -j"$jobs" --output-on-failure -R "$fast" -E "$not_here" "$@"
+echo "sanitize: tests $(( $(date +%s) - built )) s"
