@@ -26,14 +26,15 @@ cmake --build "$build_dir" -j"$jobs"
 built=$(date +%s)
 echo "sanitize: build $((built - start)) s"
 
-# detect_leaks=0: LeakSanitizer reports at exit what deal.II, TBB, Open MPI (hwloc, PMIx) and
-# Trilinos allocate once at load time and never free; those reports are not softpack's and do
-# not end in softpack's code, so leak checking is left off rather than suppressed library by
-# library. Use-after-free, overflows and double frees (what ASan is for here) are all reported.
+# LeakSanitizer stays on (ASan's default): softpack does not start MPI, and the uninstrumented
+# deal.II, TBB, HDF5 and Trilinos allocations it makes were all freed or still reachable at exit
+# in the runs measured (no leak report). Should a library's allocation at load time ever be
+# reported, suppress that library in a suppressions file rather than turning leak checks off.
 # abort_on_error / halt_on_error: a report makes the test fail. The forked cases of
 # tests/fuzz/inputs get more time (SOFTPACK_FUZZ_TIMEOUT): the Debug build with ASan runs a
-# case about 10 times slower.
-export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:halt_on_error=1:detect_stack_use_after_return=0:${ASAN_OPTIONS:-}"
+# case several times slower; they end with _exit, so LeakSanitizer checks only the cases that
+# run the executable.
+export ASAN_OPTIONS="abort_on_error=1:halt_on_error=1:${ASAN_OPTIONS:-}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
 export SOFTPACK_FUZZ_TIMEOUT="${SOFTPACK_FUZZ_TIMEOUT:-120}"
 
