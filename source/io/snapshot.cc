@@ -125,19 +125,21 @@ namespace softpack
       return value;
     }
 
-    /** A numeric attribute holding one value. */
-    double number_attribute(const hid_t object, const std::string &name)
+    /** A numeric attribute holding one value; @p shown: its name in messages (with its group). */
+    double number_attribute(const hid_t object, const std::string &name, std::string shown = "")
     {
-      require(H5Aexists(object, name.c_str()) > 0, "it has no attribute '" + name + "'");
+      if (shown.empty())
+        shown = name;
+      require(H5Aexists(object, name.c_str()) > 0, "it has no attribute '" + shown + "'");
       const Handle a(H5Aopen(object, name.c_str(), H5P_DEFAULT), H5Aclose);
-      require(a.ok(), "its attribute '" + name + "' cannot be opened");
+      require(a.ok(), "its attribute '" + shown + "' cannot be opened");
       const Handle t(H5Aget_type(a), H5Tclose), space(H5Aget_space(a), H5Sclose);
       const auto   type_class = t.ok() ? H5Tget_class(t) : H5T_NO_CLASS;
       require(space.ok() && (type_class == H5T_INTEGER || type_class == H5T_FLOAT) &&
                 H5Sget_simple_extent_npoints(space) == 1,
-              "its attribute '" + name + "' is not one number");
+              "its attribute '" + shown + "' is not one number");
       double value = 0;
-      require(H5Aread(a, H5T_NATIVE_DOUBLE, &value) >= 0, "its attribute '" + name + "' cannot be read");
+      require(H5Aread(a, H5T_NATIVE_DOUBLE, &value) >= 0, "its attribute '" + shown + "' cannot be read");
       return value;
     }
 
@@ -150,7 +152,7 @@ namespace softpack
       std::size_t n = 0;
       if (size_attribute)
         {
-          const double size = number_attribute(group, name + "_size");
+          const double size = number_attribute(group, name + "_size", shown + "_size");
           require(size >= 0 && size <= 4e9 && size == std::floor(size),
                   "its attribute '" + shown + "_size' is not a length");
           n = std::size_t(size);
