@@ -17,7 +17,9 @@ namespace softpack
   namespace
   {
     const std::string format_name = "softpack-snapshot";
-    constexpr int     format_version = 1;
+    // 2: 'format' and 'parameters' fixed-length strings (1: variable-length); both are read.
+    // softpack before version 2 cannot read a version-2 file (deal.II aborts on the string type).
+    constexpr int     format_version = 2;
 
     template <typename T>
     void write(dealii::HDF5::Group &g, const std::string &name, const std::vector<T> &v)
