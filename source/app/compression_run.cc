@@ -11,6 +11,7 @@
 #include <softpack/base/progress.h>
 #include <softpack/base/state_archive.h>
 #include <softpack/contact/contact_law.h>
+#include <softpack/dynamics/fire_relaxation.h>
 #include <softpack/dynamics/gas_compression.h>
 #include <softpack/dynamics/jamming_criterion.h>
 #include <softpack/dynamics/packing_solver.h>
@@ -74,21 +75,34 @@ namespace softpack
       return v.empty() ? 0.0 : m / v.size();
     }
 
-    // The estimated wall seconds left: the compression of a loose packing towards φ ≈ 0.84 at the
-    // largest strain rate, then the decay of the kinetic energy towards its threshold (at the
-    // rate seen since the last line).
+    // The estimated wall seconds left. While compressing: the strain still to go, at the loose
+    // rate to where the loose stage ends and at the largest rate from there to the expected
+    // jamming fraction; once σ/σ₀ is near 1: the decay of the kinetic energy towards its threshold
+    // at the rate seen since the last line.
     class EtaEstimate
     {
     public:
-      double seconds(const bool stress_control, const double pressure_over_sigma0, const double phi,
-                     const double max_rate, const double dt, const double steps_per_second,
-                     const unsigned long steps_left, const double elapsed, const JammingCriterion::State &jam)
+      // φ at σ₀ = 1 MPa of this repository's runs, nearly linear in κ (hard discs 0.81, κ = 0.2
+      // 0.866, κ = 0.4 0.90; doc/validation.md); the loose stage ends about 0.06 below it.
+      explicit EtaEstimate(const double soft_fraction)
+        : phi_jammed(std::min(0.95, 0.815 + 0.23 * soft_fraction))
+        , phi_loose_end(phi_jammed - 0.06)
+      {}
+
+      double seconds(const bool stress_control, const bool loose, const double pressure_over_sigma0,
+                     const double phi, const double loose_rate, const double max_rate, const double dt,
+                     const double steps_per_second, const unsigned long steps_left, const double elapsed,
+                     const JammingCriterion::State &jam)
       {
         double eta = -1;
+        const auto strain = [](const double from, const double to) { return std::max(0.0, 0.5 * std::log(to / from)); };
         if (!stress_control)
           eta = steps_left / steps_per_second;
-        else if (pressure_over_sigma0 < 0.5 && phi < 0.84)
-          eta = std::log(0.84 / phi) / (2 * max_rate) / dt / steps_per_second;
+        else if (loose)
+          eta = (strain(phi, phi_loose_end) / loose_rate + strain(std::max(phi, phi_loose_end), phi_jammed) / max_rate) /
+                dt / steps_per_second;
+        else if (pressure_over_sigma0 < 0.5 && phi < phi_jammed)
+          eta = strain(phi, phi_jammed) / max_rate / dt / steps_per_second;
         else if (ke_last > jam.kinetic_energy_per_particle && jam.kinetic_energy_threshold > 0)
           {
             const double rate = std::log(ke_last / jam.kinetic_energy_per_particle) / (elapsed - wall_last);
@@ -100,7 +114,8 @@ namespace softpack
       }
 
     private:
-      double ke_last = -1, wall_last = 0;
+      const double phi_jammed, phi_loose_end;
+      double       ke_last = -1, wall_last = 0;
     };
   } // namespace
 
@@ -120,24 +135,37 @@ namespace softpack
 
     RunState run;
     run.step = scene->first_step, run.time = scene->first_time;
+    FireRelaxation fire;
     if (resumed)
       {
         solver.load(*resumed);
         run = RunCheckpoints::run_state(*resumed);
+        fire.load(*resumed);
       }
     else
-      scene->start();
+      {
+        scene->start();
+        run.loose = p.compression.wall_control == CompressionParameters::WallControl::stress &&
+                    p.compression.loose_strain_rate > 0;
+      }
 
     const double      dt             = solver.time_step();
     const bool        stress_control = p.compression.wall_control == CompressionParameters::WallControl::stress;
     const double      sigma0         = p.compression.confining_pressure;
     const StressServo servo{sigma0, p.compression.max_strain_rate, p.compression.servo_gain,
                             0.5 * p.compression.stress_tolerance};
+    // While the packing is loose (few bodies bear load), the same servo at the loose strain rate;
+    // the stage ends once, for good, at a check.
+    const double      loose_rate = p.compression.loose_strain_rate;
+    const StressServo loose_servo{sigma0, loose_rate > 0 ? loose_rate : p.compression.max_strain_rate,
+                                  p.compression.servo_gain, 0.5 * p.compression.stress_tolerance};
+    const bool        use_fire = p.compression.relaxation == CompressionParameters::Relaxation::fire;
     const JammingCriterion criterion{sigma0, p.compression.stress_tolerance, p.compression.kinetic_energy_factor,
                                      p.contact.normal_modulus, p.compression.exclude_rattlers_from_kinetic_energy};
     const double inertial_factor = p.particles.mean_diameter * std::sqrt(p.particles.density / sigma0);
     const double d_min           = p.particles.mean_diameter * (1 - p.particles.diameter_spread);
     const bool   soft            = solver.soft_measures().has_value();
+    const std::size_t n_bodies_all = solver.bodies().size();
 
     std::vector<std::string> columns{
       "step", "time", "phi", "wall_stress_xx_over_sigma0", "wall_stress_yy_over_sigma0",
@@ -160,13 +188,16 @@ namespace softpack
     if (resumed)
       {
         paraview.resume(run.paraview_frames);
-        std::printf("resuming from %s at step %lu\n", checkpoints.path().c_str(), run.step);
+        std::printf("resuming from %s at step %lu (%s)\n", checkpoints.path().c_str(), run.step,
+                    run.loose ? "loose stage" : run.relaxing ? "FIRE relaxation" : "loaded stage");
       }
     else
       paraview.write(solver.bodies(), network, run.time);
 
     double        time = run.time, rate_x = run.rate_x, rate_y = run.rate_y, max_rate = run.max_rate;
     unsigned long step = run.step;
+    bool          loose = run.loose, relaxing = run.relaxing;
+    unsigned long loose_steps = run.loose_steps;
     const unsigned long first_step = scene->first_step;
     const unsigned long last_step  = first_step + p.time_integration.max_steps;
 
@@ -177,8 +208,9 @@ namespace softpack
     if (p.compression.skip_contact_free_stage && stress_control && !resumed &&
         gas_compression::at_rest_without_contact(solver))
       {
-        const double rx = servo.strain_rate(solver.wall_stress_xx(), solver.affine_stiffness_xx(), dt);
-        const double ry = servo.strain_rate(solver.wall_stress_yy(), solver.affine_stiffness_yy(), dt);
+        const StressServo &gas_servo = loose ? loose_servo : servo;
+        const double rx = gas_servo.strain_rate(solver.wall_stress_xx(), solver.affine_stiffness_xx(), dt);
+        const double ry = gas_servo.strain_rate(solver.wall_stress_yy(), solver.affine_stiffness_yy(), dt);
         if (rx == ry && rx > 0 && rx * dt < 1)
           {
             const double        s         = 1 - rx * dt;
@@ -191,7 +223,8 @@ namespace softpack
                 step += skipped;
                 time += skipped * dt;
                 rate_x = rx, rate_y = ry;
-                max_rate = std::max(max_rate, rx);
+                if (!loose)
+                  max_rate = std::max(max_rate, rx);
                 network  = solver.network();
                 metrics  = compute_packing_metrics(network);
                 if (!testing)
@@ -209,17 +242,21 @@ namespace softpack
     // Where the stepping starts, for the rate of steps of the ETA.
     const unsigned long stepping_from = step;
     const double        stepping_wall = progress.elapsed();
-    EtaEstimate   eta;
+    EtaEstimate   eta(p.particles.soft_fraction);
     std::string   stop_reason;
     while (step < last_step)
       {
         if (stress_control)
           {
-            rate_x   = servo.strain_rate(solver.wall_stress_xx(), solver.affine_stiffness_xx(), dt);
-            rate_y   = servo.strain_rate(solver.wall_stress_yy(), solver.affine_stiffness_yy(), dt);
-            max_rate = std::max({max_rate, std::abs(rate_x), std::abs(rate_y)});
+            const StressServo &sv = loose ? loose_servo : servo;
+            rate_x = sv.strain_rate(solver.wall_stress_xx(), solver.affine_stiffness_xx(), dt);
+            rate_y = sv.strain_rate(solver.wall_stress_yy(), solver.affine_stiffness_yy(), dt);
+            if (!loose) // the inertial number reported is that of the loaded packing
+              max_rate = std::max({max_rate, std::abs(rate_x), std::abs(rate_y)});
           }
         solver.step(rate_x, rate_y);
+        if (relaxing)
+          fire.steer(solver);
         time += dt;
         ++step;
 
@@ -259,21 +296,40 @@ namespace softpack
               (step - stepping_from) / std::max(1e-9, progress.elapsed() - stepping_wall);
             const double pressure = 0.5 * (solver.wall_stress_xx() + solver.wall_stress_yy()) / sigma0;
             char         line[256];
-            std::snprintf(line, sizeof line, "step %9lu  phi %.4f  sigma/sigma0 %.3f %.3f  KE/KE* %9.3g  z %.3f",
+            const char *stage = !stress_control ? "fixed walls" : loose ? "loose" : relaxing ? "FIRE" : "loaded";
+            std::snprintf(line, sizeof line, "step %9lu  phi %.4f  sigma/sigma0 %.3f %.3f  KE/KE* %9.3g  z %.3f  %s",
                           step, metrics.phi, solver.wall_stress_xx() / sigma0, solver.wall_stress_yy() / sigma0,
                           jam.kinetic_energy_threshold > 0 ?
                             jam.kinetic_energy_per_particle / jam.kinetic_energy_threshold : INFINITY,
-                          metrics.z);
-            progress.print(line, eta.seconds(stress_control, pressure, metrics.phi, p.compression.max_strain_rate,
-                                             dt, steps_per_second, last_step - step, progress.elapsed(), jam));
+                          metrics.z, stage);
+            progress.print(line, eta.seconds(stress_control, loose, pressure, metrics.phi, loose_servo.max_strain_rate,
+                                             servo.max_strain_rate, dt, steps_per_second, last_step - step,
+                                             progress.elapsed(), jam));
           }
+        if (loose && double(n_bodies_all - metrics.n_rattlers) >= p.compression.loose_load_bearing * n_bodies_all)
+          {
+            loose       = false;
+            loose_steps = step - first_step;
+          }
+        if (stress_control && use_fire && !relaxing && jam.stress_reached)
+          relaxing = true; // σ₀ is held: FIRE from here on
         if (stress_control && jam.jammed)
-          break;
+          {
+            // Under FIRE, a zeroed velocity field says nothing of rest: the criterion must hold
+            // again after a check interval of unsteered dynamics.
+            if (!relaxing || fire.paused)
+              break;
+            fire.paused = true;
+          }
+        else if (relaxing)
+          fire.paused = false;
         if (checkpoints.due(step, last_step))
           {
             StateArchive c;
             solver.save(c);
-            checkpoints.write(c, {step, time, rate_x, rate_y, max_rate, progress.elapsed(), paraview.frame_times(), skipped});
+            fire.save(c);
+            checkpoints.write(c, {step, time, rate_x, rate_y, max_rate, progress.elapsed(), paraview.frame_times(),
+                                  skipped, loose, loose_steps, relaxing});
           }
       }
 
@@ -335,6 +391,10 @@ namespace softpack
     summary.add("friction_coefficient", p.contact.friction_coefficient);
     summary.add("contact_damping_ratio", ContactLaw::damping_ratio_from_restitution(p.contact.restitution));
     summary.add("contact_free_steps_skipped", skipped);
+    summary.add("loose_strain_rate", loose_rate);
+    summary.add("loose_stage_steps", loose ? step - first_step : loose_steps);
+    summary.add("relaxation", use_fire ? "FIRE" : "dynamics");
+    summary.add("fire_velocity_stops", fire.n_stops());
     summary.add("time_step", dt);
     summary.add("critical_time_step", scene->critical_time_step);
     scene->add_details(summary);

@@ -163,6 +163,10 @@ namespace softpack
     s.paraview_frames = c.get_reals("run/paraview_frames");
     // Checkpoints from before the skip of the contact-free stage have none.
     s.skipped_steps = c.has("run/skipped_steps") ? c.get_integer("run/skipped_steps") : 0;
+    // ... and from before the loose stage and FIRE, neither.
+    s.loose       = c.has("run/loose") && c.get_integer("run/loose") != 0;
+    s.loose_steps = c.has("run/loose_steps") ? c.get_integer("run/loose_steps") : 0;
+    s.relaxing    = c.has("run/relaxing") && c.get_integer("run/relaxing") != 0;
     return s;
   }
 
@@ -187,6 +191,9 @@ namespace softpack
     c.put("run/wall_seconds", s.wall_seconds);
     c.put("run/paraview_frames", s.paraview_frames);
     c.put_integer("run/skipped_steps", s.skipped_steps);
+    c.put_integer("run/loose", s.loose ? 1 : 0);
+    c.put_integer("run/loose_steps", s.loose_steps);
+    c.put_integer("run/relaxing", s.relaxing ? 1 : 0);
     c.put_text("parameters", prm_text);
     write_checkpoint(c, file);
     last_written      = std::chrono::steady_clock::now();

@@ -257,6 +257,21 @@ namespace softpack
                       "compression at the largest strain rate is a scaling of the body centres and the "
                       "walls; it is taken in one go to a few steps before the first contact (doc/theory.md, "
                       "\"Skipping the contact-free stage\"). false: step by step, as before.");
+    prm.declare_entry("Loose strain rate", "50", Double(0, max_double),
+                      "Compression rate [1/s] while the packing is loose: from the start to the first check at "
+                      "which Loose load-bearing fraction of the bodies are no rattlers; then Maximum strain "
+                      "rate caps the servo. "
+                      "0: Maximum strain rate throughout (the protocol of softpack 0.4). The inertial number "
+                      "reported is that of the loaded stage (doc/theory.md, \"A faster way to jam\").");
+    prm.declare_entry("Loose load-bearing fraction", "0.25", Double(0, 1),
+                      "The loose stage ends once this fraction of the bodies bear load (two or more force-"
+                      "bearing contacts, rattlers removed, SPEC §3), in [0, 1]. The wall stress of a gas is "
+                      "no measure: one collision with a wall is a percent of σ₀.");
+    prm.declare_entry("Relaxation", "FIRE", Selection("FIRE|dynamics"),
+                      "Once both wall stresses are within the Stress tolerance of σ₀: FIRE steers the "
+                      "velocities downhill (Bitzek et al. 2006, at the fixed time step) and the jamming "
+                      "criterion is judged after a check interval of unsteered dynamics; dynamics: the damped "
+                      "dynamics alone (the protocol of softpack 0.4).");
     prm.leave_subsection();
   }
 
@@ -273,6 +288,9 @@ namespace softpack
     check_interval = prm.get_integer("Check interval");
     initial_state  = prm.get("Initial state");
     skip_contact_free_stage = prm.get_bool("Skip contact-free stage");
+    loose_strain_rate       = prm.get_double("Loose strain rate");
+    loose_load_bearing      = prm.get_double("Loose load-bearing fraction");
+    relaxation = prm.get("Relaxation") == "FIRE" ? Relaxation::fire : Relaxation::dynamics;
     prm.leave_subsection();
   }
 

@@ -70,6 +70,16 @@ namespace softpack
     compute_forces();
   }
 
+  VelocityPower DemSolver::velocity_power() const
+  {
+    return disc_integration::velocity_power(discs, every_disc);
+  }
+
+  void DemSolver::steer_velocities(const double keep, const double toward)
+  {
+    disc_integration::steer(discs, every_disc, keep, toward);
+  }
+
   void DemSolver::compute_forces()
   {
     const std::size_t n_pairs = list.n_pairs();

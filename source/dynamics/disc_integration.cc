@@ -42,6 +42,40 @@ namespace softpack
       });
     }
 
+    VelocityPower velocity_power(const DiscSystem &d, const std::vector<std::uint32_t> &moved)
+    {
+      std::vector<VelocityPower> parts(parallel::n_chunks(moved.size(), chunk_size));
+      parallel::for_each_chunk(moved.size(), chunk_size, [&](std::size_t c, std::size_t b, std::size_t e) {
+        VelocityPower q;
+        for (std::size_t k = b; k < e; ++k)
+          {
+            const std::uint32_t i = moved[k];
+            q.power += d.fx[i] * d.vx[i] + d.fy[i] * d.vy[i] + d.torque[i] * d.omega[i];
+            q.velocity2 += d.mass[i] * (d.vx[i] * d.vx[i] + d.vy[i] * d.vy[i]) + d.omega[i] * d.omega[i] / d.inv_inertia[i];
+            q.acceleration2 += (d.fx[i] * d.fx[i] + d.fy[i] * d.fy[i]) * d.inv_mass[i] +
+                               d.torque[i] * d.torque[i] * d.inv_inertia[i];
+          }
+        parts[c] = q;
+      });
+      VelocityPower sum;
+      for (const auto &q : parts)
+        sum += q;
+      return sum;
+    }
+
+    void steer(DiscSystem &d, const std::vector<std::uint32_t> &moved, const double keep, const double toward)
+    {
+      parallel::for_each_chunk(moved.size(), chunk_size, [&](std::size_t, std::size_t b, std::size_t e) {
+        for (std::size_t k = b; k < e; ++k)
+          {
+            const std::uint32_t i = moved[k];
+            d.vx[i]    = keep * d.vx[i] + toward * d.fx[i] * d.inv_mass[i];
+            d.vy[i]    = keep * d.vy[i] + toward * d.fy[i] * d.inv_mass[i];
+            d.omega[i] = keep * d.omega[i] + toward * d.torque[i] * d.inv_inertia[i];
+          }
+      });
+    }
+
     std::vector<std::uint32_t> all(const std::size_t n)
     {
       std::vector<std::uint32_t> v(n);

@@ -156,6 +156,39 @@ namespace softpack
     compute_forces();
   }
 
+  VelocityPower MixtureSolver::velocity_power() const
+  {
+    VelocityPower sum = disc_integration::velocity_power(discs, rigid);
+    const std::size_t nn = soft.n_nodes();
+    std::vector<VelocityPower> parts(parallel::n_chunks(nn, node_chunk));
+    parallel::for_each_chunk(nn, node_chunk, [&](const std::size_t c, const std::size_t begin, const std::size_t end) {
+      VelocityPower q;
+      for (std::size_t k = begin; k < end; ++k)
+        {
+          q.power += nfx[k] * soft.vx[k] + nfy[k] * soft.vy[k];
+          q.velocity2 += soft.mass[k] * (soft.vx[k] * soft.vx[k] + soft.vy[k] * soft.vy[k]);
+          q.acceleration2 += (nfx[k] * nfx[k] + nfy[k] * nfy[k]) / soft.mass[k];
+        }
+      parts[c] = q;
+    });
+    for (const auto &q : parts)
+      sum += q;
+    return sum;
+  }
+
+  void MixtureSolver::steer_velocities(const double keep, const double toward)
+  {
+    disc_integration::steer(discs, rigid, keep, toward);
+    parallel::for_each_chunk(soft.n_nodes(), node_chunk, [&](std::size_t, const std::size_t begin, const std::size_t end) {
+      for (std::size_t k = begin; k < end; ++k)
+        {
+          soft.vx[k] = keep * soft.vx[k] + toward * nfx[k] / soft.mass[k];
+          soft.vy[k] = keep * soft.vy[k] + toward * nfy[k] / soft.mass[k];
+        }
+    });
+    update_soft_bodies(); // the soft bodies' mean velocities
+  }
+
   void MixtureSolver::rebuild_pairs()
   {
     const auto old_first = list.first, old_second = list.second;

@@ -166,6 +166,9 @@ int main(int argc, char **argv)
   report("resumed run exits with 0", resumed == 0);
   const std::string line = first_line_with(out, "resuming from");
   report("resumed run says from which step", line.rfind("resuming from interrupted/checkpoint.h5 at step ", 0) == 0);
+  // The stage the checkpoint was taken in (loose, loaded, FIRE relaxation): the prm chooses it.
+  if (const auto open = line.find('('); open != std::string::npos)
+    std::printf("resumed in the %s\n", line.substr(open + 1, line.find(')') - open - 1).c_str());
   const std::string summary = summary_without_timing("interrupted/summary.json");
   report("summary.json identical apart from timing fields",
          !summary.empty() && summary == summary_without_timing("uninterrupted/summary.json"));

@@ -19,6 +19,9 @@ namespace softpack
     double              wall_seconds = 0;  // spent so far, by this process and those it resumes
     std::vector<double> paraview_frames;   // times of the frames written
     unsigned long       skipped_steps = 0; // of the contact-free stage, taken in one go at the start
+    bool                loose         = false; // in the loose stage (Compression/Loose strain rate)
+    unsigned long       loose_steps   = 0;     // steps the loose stage took, once it is over
+    bool                relaxing      = false; // FIRE on (Compression/Relaxation)
   };
 
   /**

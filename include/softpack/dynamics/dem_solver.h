@@ -73,6 +73,8 @@ namespace softpack
     void load(const StateArchive &c) override;
 
     void scale_gas(double scale) override;
+    VelocityPower velocity_power() const override;
+    void          steer_velocities(double keep, double toward) override;
 
     /** Discs, walls and the loaded tangential springs, pair by pair. */
     PackingState state() const override;

@@ -2,6 +2,7 @@
 
 #include <softpack/scene/disc_system.h>
 #include <softpack/scene/domain.h>
+#include <softpack/dynamics/velocity_power.h>
 
 #include <cstdint>
 #include <vector>
@@ -23,6 +24,12 @@ namespace softpack
 
     /** v += ½Δt F/m, ω += ½Δt T/I. */
     void kick(DiscSystem &discs, const std::vector<std::uint32_t> &moved, double dt);
+
+    /** P, |v|², |a|² of the listed discs (summed chunk by chunk in a fixed order). */
+    VelocityPower velocity_power(const DiscSystem &discs, const std::vector<std::uint32_t> &moved);
+
+    /** v ← keep·v + toward·F/m, ω ← keep·ω + toward·T/I. */
+    void steer(DiscSystem &discs, const std::vector<std::uint32_t> &moved, double keep, double toward);
 
     /** Every disc index 0..n−1. */
     std::vector<std::uint32_t> all(std::size_t n);

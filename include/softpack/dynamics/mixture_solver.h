@@ -73,6 +73,8 @@ namespace softpack
     void load(const StateArchive &c) override;
 
     void scale_gas(double scale) override;
+    VelocityPower velocity_power() const override;
+    void          steer_velocities(double keep, double toward) override;
 
     /** One velocity-Verlet step with an affine strain at the given rates (compression positive). */
     void step(double strain_rate_x, double strain_rate_y) override;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <softpack/analysis/contact_network.h>
+#include <softpack/dynamics/velocity_power.h>
 #include <softpack/scene/packing_state.h>
 
 #include <optional>
@@ -61,6 +62,14 @@ namespace softpack
      * forces rebuilt (gas_compression.h).
      */
     virtual void scale_gas(double scale) = 0;
+
+    /**
+     * P, |v|² and |a|² of every degree of freedom the step moves (disc translations and rotations,
+     * soft nodes), with the forces of the last step (fire_relaxation.h).
+     */
+    virtual VelocityPower velocity_power() const = 0;
+    /** v ← keep·v + toward·F/m for every degree of freedom (keep = toward = 0 stops everything). */
+    virtual void steer_velocities(double keep, double toward) = 0;
 
     /** The whole state the next step needs; load() replaces initialisation on a restart. */
     virtual void save(StateArchive &archive) const = 0;
