@@ -9,7 +9,7 @@ whether the new mean lies within the old seed spread. Writes bench/results/proto
 (one row per run) and .md (the table doc/validation.md shows).
 
 Resumable: a run with a summary.json is not run again. Runs RUNS at a time, one thread each.
-Usage: bench/protocol_seed_spread.py [--runs 2] [--n 1000] [--seeds 3] [--only new|0.4]
+Usage: bench/protocol_seed_spread.py [--runs 2] [--n 1000] [--seeds 3] [--only new|0.4] [--kappa K]
 """
 import argparse, json, os, subprocess, sys, time
 from concurrent.futures import ThreadPoolExecutor
@@ -19,11 +19,14 @@ ap = argparse.ArgumentParser()
 ap.add_argument("--runs", type=int, default=2)
 ap.add_argument("--n", type=int, default=1000)
 ap.add_argument("--seeds", type=int, default=3)
-ap.add_argument("--only", choices=["new", "0.4"], default=None)
+ap.add_argument("--only", default=None, help="comma-separated protocols to run (0.4, new, loose, fire)")
+ap.add_argument("--kappa", type=float, default=None, help="run only this soft fraction")
 ap.add_argument("--softpack", default=os.path.join(root, "build", "softpack"))
 args = ap.parse_args()
 
-protocols = {"0.4": "  set Loose strain rate = 0\n  set Relaxation = dynamics\n", "new": ""}
+protocols = {"0.4": "  set Loose strain rate = 0\n  set Relaxation = dynamics\n", "new": "",
+             # each change alone
+             "loose": "  set Relaxation = dynamics\n", "fire": "  set Loose strain rate = 0\n"}
 scenes = [(k, m) for k in (0.0, 0.4) for m in (0.1, 10.0)]
 work = os.path.join(root, "bench", "results", "tmp", "protocol_seed_spread")
 measures = [("phi", "summary", "phi"), ("z", "summary", "z"), ("eta", "summary", "eta"),
@@ -55,7 +58,7 @@ def run(job):
 
 
 jobs = [(p, k, m, s) for p in protocols for (k, m) in scenes for s in range(1, args.seeds + 1)
-        if args.only in (None, p)]
+        if (args.only is None or p in args.only.split(",")) and args.kappa in (None, k)]
 # The slow ones (old protocol, soft) first, so the two slots stay busy to the end.
 jobs.sort(key=lambda j: (j[0] != "0.4", -j[1], -j[2]))
 with ThreadPoolExecutor(args.runs) as ex:
@@ -88,28 +91,40 @@ with open(os.path.join(root, "bench", "results", "protocol_seed_spread.csv"), "w
 
 machine = subprocess.run("grep -m1 'model name' /proc/cpuinfo | cut -d: -f2", shell=True,
                          capture_output=True, text=True).stdout.strip() + f", {os.cpu_count()} cores"
-lines = [f"N = {args.n}, seeds 1..{args.seeds}; each cell: mean [min, max] over the seeds; "
-         f"`in` = the new protocol's mean lies within softpack 0.4's seed range. Machine: {machine}, "
-         f"{args.runs} runs at a time, one thread each.", "",
-         "| kappa | mu | measure | softpack 0.4 | new | in |", "|---|---|---|---|---|---|"]
-n_in = n_all = 0
+present = [p for p in protocols if any(r["protocol"] == p for r in rows)]
+others = [p for p in present if p != "0.4"]
+lines = [f"N = {args.n}, seeds 1..{args.seeds}; each cell: mean [min, max] over the seeds, then whether "
+         f"that mean lies within softpack 0.4's seed range (yes/**no**). Protocols: 0.4 = softpack 0.4 "
+         f"(Loose strain rate = 0, Relaxation = dynamics); loose = the loose stage alone; fire = FIRE alone; "
+         f"new = both (today's defaults). Machine: {machine}, {args.runs} runs at a time, one thread each.", "",
+         "| kappa | mu | measure | " + " | ".join(present) + " |", "|---|---|---|" + "---|" * len(present)]
+tally = {p: [0, 0] for p in others}
 for (k, m) in scenes:
-    group = {p: [r for r in rows if r["protocol"] == p and r["kappa"] == k and r["mu"] == m] for p in protocols}
-    if not group["0.4"] or not group["new"]:
+    group = {p: [r for r in rows if r["protocol"] == p and r["kappa"] == k and r["mu"] == m] for p in present}
+    if not group.get("0.4"):
         continue
     for name in ["steps", "wall_seconds"] + [x[0] for x in measures]:
-        cell = {}
-        for p in protocols:
+        cells = []
+        v0 = [r[name] for r in group["0.4"]]
+        lo, hi = min(v0), max(v0)
+        for p in present:
             v = [r[name] for r in group[p]]
-            cell[p] = (sum(v) / len(v), min(v), max(v))
-        inside = cell["0.4"][1] <= cell["new"][0] <= cell["0.4"][2]
-        fmt = "{:.0f} [{:.0f}, {:.0f}]" if name in ("steps", "wall_seconds") else "{:.4f} [{:.4f}, {:.4f}]"
-        flag = "" if name in ("steps", "wall_seconds") else ("yes" if inside else "**no**")
-        if flag:
-            n_all += 1
-            n_in += inside
-        lines.append(f"| {k} | {m} | {name} | {fmt.format(*cell['0.4'])} | {fmt.format(*cell['new'])} | {flag} |")
-lines += ["", f"{n_in} of {n_all} new means within softpack 0.4's seed range."]
+            if not v:
+                cells.append("")
+                continue
+            mean = sum(v) / len(v)
+            if name in ("steps", "wall_seconds"):
+                cells.append(f"{mean:.0f} [{min(v):.0f}, {max(v):.0f}]")
+                continue
+            cell = f"{mean:.4f} [{min(v):.4f}, {max(v):.4f}]"
+            if p != "0.4":
+                inside = lo <= mean <= hi
+                tally[p][0] += inside
+                tally[p][1] += 1
+                cell += " yes" if inside else " **no**"
+            cells.append(cell)
+        lines.append(f"| {k} | {m} | {name} | " + " | ".join(cells) + " |")
+lines += [""] + [f"{p}: {a} of {b} means within softpack 0.4's seed range." for p, (a, b) in tally.items()]
 with open(os.path.join(root, "bench", "results", "protocol_seed_spread.md"), "w") as f:
     f.write("\n".join(lines) + "\n")
 print("\n".join(lines))

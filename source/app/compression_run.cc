@@ -308,6 +308,11 @@ namespace softpack
           }
         if (loose && double(n_bodies_all - metrics.n_rattlers) >= p.compression.loose_load_bearing * n_bodies_all)
           {
+            // A gas of stiff bodies with a velocity-independent restitution compressed at the rate
+            // ε̇ is the gas compressed at ε̇₀ seen in a time ε̇/ε̇₀ faster: the same configurations,
+            // velocities ε̇/ε̇₀ larger. Scaling the velocities by ε̇₀/ε̇ hands the loaded stage the
+            // state the slow compression would have reached (doc/theory.md).
+            solver.steer_velocities(servo.max_strain_rate / loose_servo.max_strain_rate, 0);
             loose       = false;
             loose_steps = step - first_step;
           }

@@ -257,21 +257,22 @@ namespace softpack
                       "compression at the largest strain rate is a scaling of the body centres and the "
                       "walls; it is taken in one go to a few steps before the first contact (doc/theory.md, "
                       "\"Skipping the contact-free stage\"). false: step by step, as before.");
-    prm.declare_entry("Loose strain rate", "50", Double(0, max_double),
+    prm.declare_entry("Loose strain rate", "0", Double(0, max_double),
                       "Compression rate [1/s] while the packing is loose: from the start to the first check at "
                       "which Loose load-bearing fraction of the bodies are no rattlers; then Maximum strain "
                       "rate caps the servo. "
-                      "0: Maximum strain rate throughout (the protocol of softpack 0.4). The inertial number "
-                      "reported is that of the loaded stage (doc/theory.md, \"A faster way to jam\").");
+                      "0 (default): Maximum strain rate throughout. At 50 it takes a fifth of the steps but "
+                      "moves z̄ by -0.02 (doc/validation.md). The inertial number reported is that of the "
+                      "loaded stage (doc/theory.md, \"A faster way to jam\").");
     prm.declare_entry("Loose load-bearing fraction", "0.25", Double(0, 1),
                       "The loose stage ends once this fraction of the bodies bear load (two or more force-"
                       "bearing contacts, rattlers removed, SPEC §3), in [0, 1]. The wall stress of a gas is "
                       "no measure: one collision with a wall is a percent of σ₀.");
-    prm.declare_entry("Relaxation", "FIRE", Selection("FIRE|dynamics"),
+    prm.declare_entry("Relaxation", "dynamics", Selection("dynamics|FIRE"),
                       "Once both wall stresses are within the Stress tolerance of σ₀: FIRE steers the "
                       "velocities downhill (Bitzek et al. 2006, at the fixed time step) and the jamming "
-                      "criterion is judged after a check interval of unsteered dynamics; dynamics: the damped "
-                      "dynamics alone (the protocol of softpack 0.4).");
+                      "criterion is judged after a check interval of unsteered dynamics; dynamics (default): the "
+                      "damped dynamics alone.");
     prm.leave_subsection();
   }
 

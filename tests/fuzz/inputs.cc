@@ -603,11 +603,8 @@ namespace
   }
 
   // Resumed runs: one checkpoint at step 100000, the end at 130000 (12 discs jam after about
-  // 223000 steps under softpack 0.4's protocol, kept here so that the damaged checkpoints stay
-  // those of a run still compressing): a run killed after its checkpoint resumes for 30000 steps
-  // (about 0.05 s).
+  // 223000 steps): a run killed after its checkpoint resumes for 30000 steps (about 0.05 s).
   const std::string resume_extra = "subsection Time integration\n  set Maximum number of steps = 130000\nend\n"
-                                   "subsection Compression\n  set Loose strain rate = 0\n  set Relaxation = dynamics\nend\n"
                                    "subsection Checkpoint\n  set Step interval = 100000\n  set Interval = 0\n"
                                    "  set Resume = auto\nend\n";
 

@@ -107,14 +107,14 @@ namespace softpack
     unsigned int check_interval = 100; // steps between jamming checks
     std::string  initial_state;        // empty: random gas; else a snapshot to start from
     bool         skip_contact_free_stage = true; // a gas at rest compressed in one go to its first contact
-    double       loose_strain_rate = 50;   // ε̇ while the packing is loose [1/s]; 0: ε̇₀ throughout
+    double       loose_strain_rate = 0;    // ε̇ while the packing is loose [1/s]; 0: ε̇₀ throughout
     double       loose_load_bearing = 0.25; // the loose stage ends when this fraction of bodies bears load
     enum class Relaxation
     {
       fire,
       dynamics
     };
-    Relaxation relaxation = Relaxation::fire; // once σ₀ is held: FIRE, or the damped dynamics alone
+    Relaxation relaxation = Relaxation::dynamics; // once σ₀ is held: FIRE, or the damped dynamics alone
 
     static void declare_parameters(dealii::ParameterHandler &prm);
     void        parse_parameters(dealii::ParameterHandler &prm);
