@@ -3,6 +3,7 @@
 #include <softpack/app/compression_run.h>
 #include <softpack/base/parameters.h>
 #include <softpack/contact/contact_law.h>
+#include <softpack/contact/contact_laws.h>
 #include <softpack/dynamics/dem_solver.h>
 #include <softpack/dynamics/time_step.h>
 #include <softpack/io/json_writer.h>
@@ -50,6 +51,8 @@ namespace softpack
         sigma0             = p.compression.confining_pressure;
         dem = std::make_unique<DemSolver>(discs, domain, law, p.damping.mass_proportional, estimate.step,
                                           p.time_integration.neighbour_skin * p.particles.mean_diameter);
+        // The disc–disc law by name (Contact/Contact law); `law` stays the walls' penalty.
+        dem->set_disc_contact_law(contact_laws().create(p.contact.law, p.contact));
       }
 
       PackingSolver &solver() override { return *dem; }

@@ -5,7 +5,7 @@
 #include <softpack/dynamics/mixture_solver.h>
 #include <softpack/dynamics/time_step.h>
 #include <softpack/io/json_writer.h>
-#include <softpack/material/neo_hookean.h>
+#include <softpack/material/material_laws.h>
 #include <softpack/scene/packing_generator.h>
 #include <softpack/soft/soft_bodies.h>
 #include <softpack/soft/soft_body_template.h>
@@ -22,7 +22,7 @@ namespace softpack
     {
     public:
       explicit MixtureScene(const Parameters &p)
-        : material(p.soft_material.youngs_modulus, p.soft_material.poissons_ratio)
+        : material(material_laws().create(p.soft_material.law, p.soft_material))
         , shape(p.soft_bodies.refinements, p.soft_bodies.degree)
         , soft(shape, material, p.particles.density, p.soft_bodies.selective_integration)
       {
@@ -47,7 +47,7 @@ namespace softpack
         set.soft_contact_modulus     = p.soft_material.youngs_modulus / (1 - nu * nu);
         set.mass_damping             = p.damping.mass_proportional;
         set.internal_damping         = 2 * p.soft_bodies.internal_damping_ratio *
-                               std::sqrt(material.shear_modulus() / p.particles.density) / r_soft_min;
+                               std::sqrt(material->shear_modulus() / p.particles.density) / r_soft_min;
         set.skin = p.time_integration.neighbour_skin * p.particles.mean_diameter;
 
         // Time step: the smaller of the hard limit (disc contacts) and the soft limit (the body's
@@ -108,7 +108,7 @@ namespace softpack
     private:
       DiscSystem                     discs;
       Domain                         domain;
-      const NeoHookean               material;
+      const std::shared_ptr<const MaterialLaw> material;
       const SoftBodyTemplate         shape;
       SoftBodies                     soft;
       MixtureSolver::Settings        settings;

@@ -1,4 +1,4 @@
-// The single-grain check (SPEC §7): one neo-Hookean disc in a square of four rigid frictionless
+// The single-grain check (SPEC §7): one soft disc (neo-Hookean by default) in a square of four rigid frictionless
 // walls, compressed isotropically through a sequence of equilibrium states up to P/E, with φ
 // from the deformed area ∫J dA. With Walls = two plates the same load steps squeeze the disc
 // between a bottom and a top plate only, against Johnson's line-contact force.
@@ -10,6 +10,7 @@
 #include <softpack/contact/line_contact.h>
 #include <softpack/io/csv_writer.h>
 #include <softpack/io/json_writer.h>
+#include <softpack/material/material_laws.h>
 #include <softpack/quasistatic/quasistatic_solver.h>
 #include <softpack/scene/domain.h>
 #include <softpack/soft/soft_bodies.h>
@@ -31,7 +32,7 @@ namespace softpack
     const auto &sg = p.single_grain;
     const double E = p.soft_material.youngs_modulus;
     const double R = 0.5 * p.particles.mean_diameter, rho = p.particles.density;
-    const NeoHookean       law(E, p.soft_material.poissons_ratio);
+    const std::shared_ptr<const MaterialLaw> law = material_laws().create(p.soft_material.law, p.soft_material);
     const SoftBodyTemplate shape(p.soft_bodies.refinements, p.soft_bodies.degree);
     SoftBodies             grain(shape, law, rho, p.soft_bodies.selective_integration);
     grain.add_body(0, 0, R);
@@ -47,7 +48,7 @@ namespace softpack
     const double omega_max = implicit ? 0.0 : grain.max_frequency(R, k_wall);
     const double dt        = implicit ? 0.0 : p.soft_bodies.safety_factor * 2 / omega_max;
     // Mass-proportional damping at ζ of the lowest shear mode, ω₁ ≈ c_s / R.
-    const double omega_low = std::sqrt(law.shear_modulus() / rho) / R;
+    const double omega_low = std::sqrt(law->shear_modulus() / rho) / R;
     const double alpha     = 2 * sg.relaxation_damping * omega_low;
 
     // Two plates: the side walls at infinity (they never touch), the plates alone are loaded.

@@ -1,6 +1,8 @@
 #include <softpack/base/input_error.h>
 #include <softpack/base/output_directory.h>
 #include <softpack/base/parameters.h>
+#include <softpack/contact/contact_laws.h>
+#include <softpack/material/material_laws.h>
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -90,6 +92,12 @@ namespace softpack
   void ContactParameters::declare_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Contact");
+    prm.declare_entry("Contact law", "Hookean", dealii::Patterns::Anything(),
+                      "The disc–disc contact law, by name; one of: " + contact_laws().list() +
+                        ". Hookean: f_n = k_n δ, a tangential spring k_t; Hertz-Mindlin: f_n = (4/3) E* "
+                        "√(δ/R*) δ with E* = the Normal contact modulus and R* = r_i r_j/(r_i + r_j), the "
+                        "tangential stiffness (k_t/k_n) ∂f_n/∂δ, hard discs only (Soft fraction = 0). "
+                        "Walls stay a linear penalty k_n δ. doc/extending-contact-laws.md adds a law.");
     prm.declare_entry("Friction coefficient", "0.1", Double(0, max_double),
                       "Coulomb friction coefficient μ between particles (walls are frictionless), >= 0.");
     prm.declare_entry("Normal contact modulus", "1e10", Double(0, max_double),
@@ -106,6 +114,7 @@ namespace softpack
   void ContactParameters::parse_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Contact");
+    law                  = prm.get("Contact law");
     friction_coefficient = prm.get_double("Friction coefficient");
     normal_modulus       = prm.get_double("Normal contact modulus");
     stiffness_ratio      = prm.get_double("Stiffness ratio");
@@ -116,6 +125,12 @@ namespace softpack
   void SoftMaterialParameters::declare_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Soft material");
+    prm.declare_entry("Material law", "neo-Hookean", dealii::Patterns::Anything(),
+                      "The soft bodies' hyperelastic law, by name; one of: " + material_laws().list() +
+                        ". neo-Hookean: S = (λ ln J − G) C⁻¹ + G I (batched SIMD kernel); Saint "
+                        "Venant-Kirchhoff: S = λ tr E I + 2 G E (generic path; softens in strong "
+                        "compression). λ, G from E and ν. The implicit solver takes neo-Hookean only. "
+                        "doc/extending-material-laws.md adds a law.");
     prm.declare_entry("Young's modulus", "5e6", Double(0, max_double),
                       "Young's modulus E of the soft particles [Pa] (> 0).");
     prm.declare_entry("Poisson's ratio", "0.495", Double(-0.99, 0.4999),
@@ -126,6 +141,7 @@ namespace softpack
   void SoftMaterialParameters::parse_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Soft material");
+    law            = prm.get("Material law");
     youngs_modulus = prm.get_double("Young's modulus");
     poissons_ratio = prm.get_double("Poisson's ratio");
     prm.leave_subsection();
@@ -438,6 +454,21 @@ namespace softpack
 
   void Parameters::check(const std::string &file) const
   {
+    // The laws by name: an unknown one is one line listing the known ones.
+    if (!contact_laws().contains(contact.law))
+      throw InputError(file + ": the entry 'Contact/Contact law' = " +
+                       contact_laws().unknown_name_message(contact.law));
+    if (!material_laws().contains(soft_material.law))
+      throw InputError(file + ": the entry 'Soft material/Material law' = " +
+                       material_laws().unknown_name_message(soft_material.law));
+    if (contact.law != "Hookean" && particles.soft_fraction > 0. && scene == "isotropic compression")
+      throw InputError(file + ": the entry 'Contact/Contact law' = '" + contact.law +
+                       "' applies to hard disc–disc contacts only; a mixture (Particles/Soft fraction > 0) "
+                       "takes the Hookean law");
+    if (soft_material.law != "neo-Hookean" && soft_bodies.solver == "implicit")
+      throw InputError(file + ": the entry 'Soft material/Material law' = '" + soft_material.law +
+                       "' with 'Soft bodies/Solver' = implicit: the implicit solver has the neo-Hookean "
+                       "tangent only; use Solver = explicit");
     require_positive(particles.mean_diameter, "Particles/Mean diameter", file);
     require_positive(particles.density, "Particles/Density", file);
     require_positive(contact.normal_modulus, "Contact/Normal contact modulus", file);

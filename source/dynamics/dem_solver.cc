@@ -1,6 +1,7 @@
 #include <softpack/base/input_error.h>
 #include <softpack/base/parallel.h>
 #include <softpack/base/state_archive.h>
+#include <softpack/contact/disc_pair_loop.h>
 #include <softpack/dynamics/dem_solver.h>
 #include <softpack/dynamics/disc_integration.h>
 #include <softpack/scene/scene_archive.h>
@@ -23,11 +24,17 @@ namespace softpack
     : discs(d)
     , domain(dom)
     , law(l)
+    , pair_law(std::make_unique<DiscContactLawOf<HookeanDiscLaw>>("Hookean", HookeanDiscLaw{l}))
     , alpha(mass_damping)
     , dt(time_step)
     , skin(s)
     , every_disc(disc_integration::all(d.size()))
   {}
+
+  void DemSolver::set_disc_contact_law(std::unique_ptr<DiscContactLaw> disc_law)
+  {
+    pair_law = std::move(disc_law);
+  }
 
   void DemSolver::initialise()
   {
@@ -72,48 +79,11 @@ namespace softpack
 
   void DemSolver::compute_forces()
   {
-    const std::size_t n_pairs = list.n_pairs();
-    pair_fx.resize(n_pairs);
-    pair_fy.resize(n_pairs);
-    pair_tq_first.resize(n_pairs);
-    pair_tq_second.resize(n_pairs);
-
-    // Pair forces, with the affine stiffness summed per chunk.
-    std::vector<std::array<double, 2>> chunk_stiffness(parallel::n_chunks(n_pairs, chunk_size));
-    parallel::for_each_chunk(n_pairs, chunk_size, [&](std::size_t c, std::size_t b, std::size_t e) {
-      double kxx = 0, kyy = 0;
-      for (std::size_t p = b; p < e; ++p)
-        {
-          const std::uint32_t i = list.first[p], j = list.second[p];
-          const double dx = discs.x[j] - discs.x[i], dy = discs.y[j] - discs.y[i];
-          const double r_sum = discs.radius[i] + discs.radius[j];
-          const double d2    = dx * dx + dy * dy;
-          if (d2 >= r_sum * r_sum)
-            {
-              list.history[p] = 0;
-              pair_fx[p] = pair_fy[p] = pair_tq_first[p] = pair_tq_second[p] = 0;
-              continue;
-            }
-          const double d = std::sqrt(d2), nx = dx / d, ny = dy / d;
-          const double tx = -ny, ty = nx;
-          const double overlap = r_sum - d;
-          const double a_i = discs.radius[i] - 0.5 * overlap, a_j = discs.radius[j] - 0.5 * overlap;
-          // Velocity of j's contact point relative to i's.
-          const double spin = discs.omega[i] * a_i + discs.omega[j] * a_j;
-          const double rvx = discs.vx[j] - discs.vx[i] - spin * tx;
-          const double rvy = discs.vy[j] - discs.vy[i] - spin * ty;
-          const double m_eff = discs.mass[i] * discs.mass[j] / (discs.mass[i] + discs.mass[j]);
-          const auto f = law.force(overlap, rvx * nx + rvy * ny, rvx * tx + rvy * ty, m_eff, dt,
-                                   list.history[p]);
-          pair_fx[p]        = f.normal * nx + f.tangential * tx;
-          pair_fy[p]        = f.normal * ny + f.tangential * ty;
-          pair_tq_first[p]  = -a_i * f.tangential;
-          pair_tq_second[p] = -a_j * f.tangential;
-          kxx += d2 * nx * nx * nx * nx;
-          kyy += d2 * ny * ny * ny * ny;
-        }
-      chunk_stiffness[c] = {{kxx, kyy}};
-    });
+    // Pair forces from the disc–disc law: one virtual call per step, the law inlined in its
+    // pair loop (disc_pair_loop.h); the affine stiffness in partial sums per chunk of pairs.
+    DiscPairForces pairs{pair_fx, pair_fy, pair_tq_first, pair_tq_second, {}};
+    pair_law->pair_forces(discs, list, dt, pairs);
+    const auto &chunk_stiffness = pairs.stiffness_sums;
 
     // Gather per disc in a fixed order; walls; mass-proportional damping.
     const std::size_t n = discs.size();

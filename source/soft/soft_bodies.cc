@@ -1,4 +1,5 @@
 #include <softpack/base/parallel.h>
+#include <softpack/material/neo_hookean_law.h>
 #include <softpack/soft/soft_bodies.h>
 #include <softpack/soft/soft_force_kernel.h>
 
@@ -6,16 +7,33 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <stdexcept>
 
 namespace softpack
 {
   SoftBodies::SoftBodies(const SoftBodyTemplate &t, const NeoHookean &material, const double rho,
                          const bool selective_integration)
+    : SoftBodies(t, std::make_shared<const NeoHookeanLaw>(material), rho, selective_integration)
+  {}
+
+  SoftBodies::SoftBodies(const SoftBodyTemplate &t, std::shared_ptr<const MaterialLaw> material, const double rho,
+                         const bool selective_integration)
     : tpl(t)
-    , law(material)
+    , law(std::move(material))
+    , neo_hookean(dynamic_cast<const NeoHookeanLaw *>(law.get()))
     , density(rho)
     , selective(selective_integration)
-  {}
+  {
+    if (!law)
+      throw std::invalid_argument("SoftBodies: no material law");
+  }
+
+  const NeoHookean &SoftBodies::material() const
+  {
+    if (!neo_hookean)
+      throw std::logic_error("SoftBodies::material(): the bodies' material law is not the neo-Hookean one");
+    return neo_hookean->neo_hookean();
+  }
 
   std::size_t SoftBodies::add_body(const double cx, const double cy, const double r)
   {
@@ -33,6 +51,8 @@ namespace softpack
 
   double SoftBodies::internal_forces(std::vector<double> &fx, std::vector<double> &fy, std::size_t &worst_body) const
   {
+    if (!neo_hookean)
+      return internal_forces_generic(fx, fy, worst_body);
     // Batches of soft_kernel::lanes bodies, one batch per chunk of the parallel loop: every
     // body's forces are computed by the same code whatever the number of threads, so they are
     // bit-identical on 1 or 2 threads; the smallest J is reduced in batch order.
@@ -53,7 +73,7 @@ namespace softpack
     common.w_full = tpl.full.weight.data(), common.gx_full = tpl.full.grad_x.data(), common.gy_full = tpl.full.grad_y.data();
     common.w_reduced = volumetric.weight.data(), common.gx_reduced = volumetric.grad_x.data(),
     common.gy_reduced = volumetric.grad_y.data();
-    common.G = law.shear_modulus(), common.lambda = law.lambda();
+    common.G = material().shear_modulus(), common.lambda = material().lambda();
     parallel::for_each_chunk(n_batches, 1, [&](std::size_t, const std::size_t begin, const std::size_t end) {
       thread_local std::vector<double> scratch;
       for (std::size_t batch = begin; batch < end; ++batch)
@@ -80,11 +100,83 @@ namespace softpack
     return min_j;
   }
 
+  double SoftBodies::internal_forces_generic(std::vector<double> &fx, std::vector<double> &fy,
+                                             std::size_t &worst_body) const
+  {
+    // One body per item of the parallel loop: each body's forces by the same code whatever the
+    // number of threads; the smallest J reduced in body order.
+    const unsigned int  n_shape = tpl.nodes_per_cell();
+    const MaterialLaw  &m       = *law;
+    fx.assign(n_nodes(), 0.0);
+    fy.assign(n_nodes(), 0.0);
+    std::vector<double> body_min_j(n_bodies(), std::numeric_limits<double>::max());
+    parallel::for_each_chunk(n_bodies(), 1, [&](std::size_t, const std::size_t begin, const std::size_t end) {
+      std::vector<double> ex(n_shape), ey(n_shape), gx(n_shape), gy(n_shape);
+      for (std::size_t b = begin; b < end; ++b)
+        {
+          const std::size_t offset = first_node(b);
+          const double      r = radius[b], inv_r = 1 / r;
+          for (std::size_t c = 0; c < tpl.n_cells(); ++c)
+            {
+              const unsigned int *nodes = &tpl.cell_nodes[c * n_shape];
+              for (unsigned int a = 0; a < n_shape; ++a)
+                {
+                  ex[a] = x[offset + nodes[a]];
+                  ey[a] = y[offset + nodes[a]];
+                  gx[a] = gy[a] = 0;
+                }
+              // The full rule carries P_full, the reduced one P_reduced (both the full rule without
+              // selective integration).
+              for (const bool reduced : {false, true})
+                {
+                  const auto &rule = reduced && selective ? tpl.reduced : tpl.full;
+                  for (unsigned int q = 0; q < rule.n_points; ++q)
+                    {
+                      const std::size_t cq = c * rule.n_points + q;
+                      const double *dx = &rule.grad_x[cq * n_shape], *dy = &rule.grad_y[cq * n_shape];
+                      Tensor22      F{{0, 0, 0, 0}};
+                      for (unsigned int a = 0; a < n_shape; ++a)
+                        {
+                          F[0] += ex[a] * dx[a];
+                          F[1] += ex[a] * dy[a];
+                          F[2] += ey[a] * dx[a];
+                          F[3] += ey[a] * dy[a];
+                        }
+                      for (double &f : F)
+                        f *= inv_r;
+                      body_min_j[b] = std::min(body_min_j[b], F[0] * F[3] - F[1] * F[2]);
+                      const Tensor22 P = reduced ? m.first_piola_kirchhoff_reduced(F) : m.first_piola_kirchhoff_full(F);
+                      // f_a = − ∫ P ∇N_a dA, ∇N = g/r, dA = w r²: factor w r.
+                      const double w = rule.weight[cq] * r;
+                      for (unsigned int a = 0; a < n_shape; ++a)
+                        {
+                          gx[a] -= w * (P[0] * dx[a] + P[1] * dy[a]);
+                          gy[a] -= w * (P[2] * dx[a] + P[3] * dy[a]);
+                        }
+                    }
+                }
+              for (unsigned int a = 0; a < n_shape; ++a)
+                {
+                  fx[offset + nodes[a]] += gx[a];
+                  fy[offset + nodes[a]] += gy[a];
+                }
+            }
+        }
+    });
+    double min_j = std::numeric_limits<double>::max();
+    for (std::size_t b = 0; b < n_bodies(); ++b)
+      if (body_min_j[b] < min_j)
+        min_j = body_min_j[b], worst_body = b;
+    return min_j;
+  }
+
   double SoftBodies::internal_forces_scalar(std::vector<double> &fx, std::vector<double> &fy,
                                             std::size_t &worst_body) const
   {
+    if (!neo_hookean)
+      return internal_forces_generic(fx, fy, worst_body);
     const unsigned int n_shape = tpl.nodes_per_cell();
-    const double       G = law.shear_modulus(), lambda = law.lambda();
+    const double       G = material().shear_modulus(), lambda = material().lambda();
     double             min_j = std::numeric_limits<double>::max();
     fx.assign(n_nodes(), 0.0);
     fy.assign(n_nodes(), 0.0);
@@ -217,9 +309,10 @@ namespace softpack
 
   double SoftBodies::strain_energy() const
   {
-    // W = G/2 (tr C − 2 − 2 ln J) on the full rule + λ/2 (ln J)² on the volumetric rule.
+    // W = G/2 (tr C − 2 − 2 ln J) on the full rule + λ/2 (ln J)² on the volumetric rule
+    // (another law: its W_full and W_reduced).
     const unsigned int n_shape = tpl.nodes_per_cell();
-    const double       G = law.shear_modulus(), lambda = law.lambda();
+    const double       G = law->shear_modulus(), lambda = law->lambda();
     double             w_sum = 0;
     for (std::size_t b = 0; b < n_bodies(); ++b)
       {
@@ -242,10 +335,16 @@ namespace softpack
                       F11 += y[k] * rule.grad_y[cq * n_shape + a];
                     }
                   F00 *= inv_r, F01 *= inv_r, F10 *= inv_r, F11 *= inv_r;
-                  const double ln_j = std::log(F00 * F11 - F01 * F10);
-                  const double density_w =
-                    volumetric ? 0.5 * lambda * ln_j * ln_j :
-                                 0.5 * G * (F00 * F00 + F01 * F01 + F10 * F10 + F11 * F11 - 2 - 2 * ln_j);
+                  double density_w;
+                  if (neo_hookean)
+                    {
+                      const double ln_j = std::log(F00 * F11 - F01 * F10);
+                      density_w = volumetric ? 0.5 * lambda * ln_j * ln_j :
+                                               0.5 * G * (F00 * F00 + F01 * F01 + F10 * F10 + F11 * F11 - 2 - 2 * ln_j);
+                    }
+                  else
+                    density_w = volumetric ? law->energy_reduced({{F00, F01, F10, F11}}) :
+                                             law->energy_full({{F00, F01, F10, F11}});
                   w_sum += density_w * rule.weight[cq] * r2;
                 }
             }

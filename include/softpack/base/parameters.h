@@ -29,6 +29,7 @@ namespace softpack
   /** @brief The penalty contact law with Coulomb friction. */
   struct ContactParameters
   {
+    std::string law             = "Hookean"; // disc–disc law by name (contact_laws.h)
     double friction_coefficient = 0.1;  // μ
     double normal_modulus       = 1e10; // k_n [Pa = N/m per m of overlap]
     double stiffness_ratio      = 0.9;  // k_t / k_n
@@ -38,9 +39,10 @@ namespace softpack
     void        parse_parameters(dealii::ParameterHandler &prm);
   };
 
-  /** @brief The soft particles' neo-Hookean material (used by the soft-body module). */
+  /** @brief The soft particles' material: its law (neo-Hookean by default) and elastic constants. */
   struct SoftMaterialParameters
   {
+    std::string law       = "neo-Hookean"; // by name (material_laws.h)
     double youngs_modulus = 5e6;
     double poissons_ratio = 0.495;
 

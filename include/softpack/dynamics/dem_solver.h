@@ -2,12 +2,14 @@
 
 #include <softpack/analysis/contact_network.h>
 #include <softpack/contact/contact_law.h>
+#include <softpack/contact/disc_contact_law.h>
 #include <softpack/contact/neighbour_list.h>
 #include <softpack/dynamics/packing_solver.h>
 #include <softpack/scene/disc_system.h>
 #include <softpack/scene/domain.h>
 
 #include <array>
+#include <memory>
 #include <vector>
 
 namespace softpack
@@ -15,6 +17,9 @@ namespace softpack
   /**
    * @brief Explicit DEM of rigid discs between four walls: velocity Verlet, forces from the
    * contact law through a Verlet list, and an optional affine strain of the whole scene per step.
+   *
+   * The disc–disc forces come from a DiscContactLaw (Hookean, from @p law, unless
+   * set_disc_contact_law() chose another); the walls are the linear penalty of @p law.
    *
    * Velocities are peculiar velocities (relative to the affine flow), as with LAMMPS' `remap x`:
    * the affine strain moves positions and walls, not velocities.
@@ -28,6 +33,14 @@ namespace softpack
               double      mass_damping, // α [1/s]
               double      time_step,
               double      skin);
+
+    /**
+     * Replaces the disc–disc contact law (before initialise()); @p law's k_n and ζ stay the walls'
+     * penalty and dashpot.
+     */
+    void set_disc_contact_law(std::unique_ptr<DiscContactLaw> disc_law);
+
+    const DiscContactLaw &disc_contact_law() const { return *pair_law; }
 
     /** Builds the neighbour list and the forces of the initial state. */
     void initialise();
@@ -88,6 +101,7 @@ namespace softpack
     DiscSystem &discs;
     Domain &    domain;
     ContactLaw  law;
+    std::unique_ptr<DiscContactLaw> pair_law;
     double      alpha;
     double      dt;
     double      skin;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <softpack/material/material_law.h>
 #include <softpack/material/neo_hookean.h>
 #include <softpack/scene/domain.h>
 #include <softpack/soft/soft_body_template.h>
@@ -7,21 +8,32 @@
 #include <array>
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 namespace softpack
 {
+  class NeoHookeanLaw;
+
   /**
    * @brief All soft bodies of one template: nodal state only, stored node after node, body after
    * body. Internal forces of the neo-Hookean bodies with selective reduced integration
    * (deviatoric part G(F − F⁻ᵀ) with the full rule, volumetric part λ ln J F⁻ᵀ with the reduced
-   * rule): the forces are the exact gradient of that discrete energy.
+   * rule): the forces are the exact gradient of that discrete energy. Another MaterialLaw runs
+   * through the generic path (internal_forces_generic()), with its own split of the energy.
    */
   class SoftBodies
   {
   public:
     /** @p selective_integration false integrates the whole energy with the full rule (locks at ν → 0.5). */
     SoftBodies(const SoftBodyTemplate &t, const NeoHookean &material, double density,
+               bool selective_integration = true);
+
+    /**
+     * Bodies of any material law: the built-in neo-Hookean one (NeoHookeanLaw) keeps the batched
+     * kernel, any other goes through internal_forces_generic().
+     */
+    SoftBodies(const SoftBodyTemplate &t, std::shared_ptr<const MaterialLaw> material, double density,
                bool selective_integration = true);
 
     /** Adds an undeformed disc of radius r centred at (x, y); returns its index. */
@@ -31,7 +43,11 @@ namespace softpack
     std::size_t n_nodes() const { return x.size(); }
     std::size_t first_node(std::size_t b) const { return b * tpl.n_nodes(); }
     const SoftBodyTemplate &shape() const { return tpl; }
-    const NeoHookean       &material() const { return law; }
+    const MaterialLaw      &material_law() const { return *law; }
+    /** Whether the law is the built-in neo-Hookean one, with its batched kernel and tangents. */
+    bool is_neo_hookean() const { return neo_hookean != nullptr; }
+    /** The neo-Hookean law with its tangents (the implicit solver's); throws for another law. */
+    const NeoHookean &material() const;
     /** Whether the volumetric energy is integrated with the reduced rule. */
     bool selective_integration() const { return selective; }
 
@@ -49,6 +65,14 @@ namespace softpack
      * reference for the tests and the benchmark (agrees with internal_forces() to round-off).
      */
     double internal_forces_scalar(std::vector<double> &fx, std::vector<double> &fy, std::size_t &body_of_min_j) const;
+
+    /**
+     * The same for any MaterialLaw: one body at a time (in parallel over bodies, the same bits on
+     * any number of threads), one virtual call of the law per quadrature point and part of the
+     * energy. internal_forces() takes it for every law but the built-in neo-Hookean one;
+     * bench/material_law_paths.cc measures what it costs against the batched kernel.
+     */
+    double internal_forces_generic(std::vector<double> &fx, std::vector<double> &fy, std::size_t &body_of_min_j) const;
 
     /**
      * Adds the penalty of four rigid frictionless walls to f: k_wall (force per unit boundary
@@ -99,8 +123,9 @@ namespace softpack
     };
     FacePoint face_point(std::size_t b, unsigned int f, unsigned int q) const;
 
-    const SoftBodyTemplate &tpl;
-    NeoHookean              law;
+    const SoftBodyTemplate            &tpl;
+    std::shared_ptr<const MaterialLaw> law;
+    const NeoHookeanLaw               *neo_hookean; // law, if it is the built-in neo-Hookean one
     double                  density;
     bool                    selective;
   };

@@ -1,0 +1,124 @@
+#pragma once
+
+#include <softpack/base/parallel.h>
+#include <softpack/contact/contact_law.h>
+#include <softpack/contact/disc_contact_law.h>
+#include <softpack/contact/neighbour_list.h>
+#include <softpack/scene/disc_system.h>
+
+#include <array>
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace softpack
+{
+  /**
+   * @brief The disc–disc pair loop of a DEM step, for any law: one instantiation per law, with the
+   * law's force inlined (no virtual call per pair).
+   *
+   * A `Law` provides
+   * ```
+   *   ContactLaw::Force force(double overlap, double v_n, double v_t, double m_eff,
+   *                           double r_i, double r_j, double dt, double &xi) const;
+   *   double relative_stiffness(double overlap, double r_i, double r_j) const; // (∂f_n/∂δ) / k_n
+   * ```
+   * with @p overlap δ > 0, @p v_n and @p v_t the second disc's contact-point velocity relative to
+   * the first along the normal n (from the first to the second) and the tangent t = (−n_y, n_x),
+   * @p m_eff the reduced mass, r_i, r_j the radii, and @p xi the pair's tangential history
+   * (a length along t, zeroed by the loop when the pair parts). Force::normal (≥ 0, along n) and
+   * Force::tangential (along t) act on the second disc.
+   */
+  template <typename Law>
+  void disc_pair_loop(const Law &law, const DiscSystem &discs, NeighbourList &list, const double dt,
+                                       DiscPairForces &out)
+  {
+    constexpr std::size_t chunk_size = 512;
+    const std::size_t     n_pairs    = list.n_pairs();
+    out.fx.resize(n_pairs);
+    out.fy.resize(n_pairs);
+    out.torque_first.resize(n_pairs);
+    out.torque_second.resize(n_pairs);
+
+    // Pair forces, with the affine stiffness summed per chunk (then in chunk order).
+    auto &chunk_stiffness = out.stiffness_sums;
+    chunk_stiffness.assign(parallel::n_chunks(n_pairs, chunk_size), {{0.0, 0.0}});
+    parallel::for_each_chunk(n_pairs, chunk_size, [&](std::size_t c, std::size_t b, std::size_t e) {
+      double kxx = 0, kyy = 0;
+      for (std::size_t p = b; p < e; ++p)
+        {
+          const std::uint32_t i = list.first[p], j = list.second[p];
+          const double dx = discs.x[j] - discs.x[i], dy = discs.y[j] - discs.y[i];
+          const double r_sum = discs.radius[i] + discs.radius[j];
+          const double d2    = dx * dx + dy * dy;
+          if (d2 >= r_sum * r_sum)
+            {
+              list.history[p] = 0;
+              out.fx[p] = out.fy[p] = out.torque_first[p] = out.torque_second[p] = 0;
+              continue;
+            }
+          const double d = std::sqrt(d2), nx = dx / d, ny = dy / d;
+          const double tx = -ny, ty = nx;
+          const double overlap = r_sum - d;
+          const double a_i = discs.radius[i] - 0.5 * overlap, a_j = discs.radius[j] - 0.5 * overlap;
+          // Velocity of j's contact point relative to i's.
+          const double spin = discs.omega[i] * a_i + discs.omega[j] * a_j;
+          const double rvx = discs.vx[j] - discs.vx[i] - spin * tx;
+          const double rvy = discs.vy[j] - discs.vy[i] - spin * ty;
+          const double m_eff = discs.mass[i] * discs.mass[j] / (discs.mass[i] + discs.mass[j]);
+          const auto f = law.force(overlap, rvx * nx + rvy * ny, rvx * tx + rvy * ty, m_eff, discs.radius[i],
+                                   discs.radius[j], dt, list.history[p]);
+          out.fx[p]            = f.normal * nx + f.tangential * tx;
+          out.fy[p]            = f.normal * ny + f.tangential * ty;
+          out.torque_first[p]  = -a_i * f.tangential;
+          out.torque_second[p] = -a_j * f.tangential;
+          const double k = law.relative_stiffness(overlap, discs.radius[i], discs.radius[j]);
+          kxx += k * d2 * nx * nx * nx * nx;
+          kyy += k * d2 * ny * ny * ny * ny;
+        }
+      chunk_stiffness[c] = {{kxx, kyy}};
+    });
+  }
+
+  /**
+   * @brief A DiscContactLaw made of a `Law` struct (see disc_pair_loop()): what a law registers.
+   */
+  template <typename Law>
+  class DiscContactLawOf : public DiscContactLaw
+  {
+  public:
+    DiscContactLawOf(std::string law_name, const Law &l)
+      : registered_name(std::move(law_name))
+      , law(l)
+    {}
+
+    void pair_forces(const DiscSystem &discs, NeighbourList &list, const double dt,
+                     DiscPairForces &out) const override
+    {
+      disc_pair_loop(law, discs, list, dt, out);
+    }
+
+    std::string name() const override { return registered_name; }
+
+    const Law &pair_law() const { return law; }
+
+  private:
+    std::string registered_name;
+    Law         law;
+  };
+
+  /** @brief The Hookean + Coulomb law (ContactLaw) in the form disc_pair_loop() takes. */
+  struct HookeanDiscLaw
+  {
+    ContactLaw law;
+
+    ContactLaw::Force force(const double overlap, const double v_n, const double v_t, const double m_eff, double,
+                            double, const double dt, double &xi) const
+    {
+      return law.force(overlap, v_n, v_t, m_eff, dt, xi);
+    }
+
+    double relative_stiffness(double, double, double) const { return 1.0; }
+  };
+} // namespace softpack
