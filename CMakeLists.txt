@@ -44,3 +44,15 @@ add_executable(soft_force_kernel EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/bench/soft
 target_link_libraries(soft_force_kernel softpack_lib)
 deal_ii_setup_target(soft_force_kernel)
 set_target_properties(soft_force_kernel PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+
+# The generic material-law path against the batched neo-Hookean kernel (doc/extending-material-laws.md).
+add_executable(material_law_paths EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/bench/material_law_paths.cc)
+target_link_libraries(material_law_paths softpack_lib)
+deal_ii_setup_target(material_law_paths)
+set_target_properties(material_law_paths PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+
+# The DEM pair loop before and after the contact-law extension point (doc/extending-contact-laws.md).
+add_executable(dem_pair_loop EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/bench/dem_pair_loop.cc)
+target_link_libraries(dem_pair_loop softpack_lib)
+deal_ii_setup_target(dem_pair_loop)
+set_target_properties(dem_pair_loop PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
