@@ -13,6 +13,7 @@
 #include <softpack/base/parallel.h>
 #include <softpack/contact/contact_laws.h>
 #include <softpack/contact/disc_pair_loop.h>
+#include <softpack/contact/hookean_disc_law.h>
 #include <softpack/contact/neighbour_list.h>
 #include <softpack/io/snapshot.h>
 

@@ -1,5 +1,6 @@
 #include <softpack/contact/contact_laws.h>
 #include <softpack/contact/disc_pair_loop.h>
+#include <softpack/contact/hookean_disc_law.h>
 #include <softpack/contact/hertz_mindlin.h>
 
 #include <memory>

@@ -2,6 +2,7 @@
 #include <softpack/base/parallel.h>
 #include <softpack/base/state_archive.h>
 #include <softpack/contact/disc_pair_loop.h>
+#include <softpack/contact/hookean_disc_law.h>
 #include <softpack/dynamics/dem_solver.h>
 #include <softpack/dynamics/disc_integration.h>
 #include <softpack/scene/scene_archive.h>

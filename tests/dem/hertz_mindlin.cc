@@ -7,6 +7,7 @@
 #include <softpack/base/input_error.h>
 #include <softpack/contact/contact_laws.h>
 #include <softpack/contact/disc_pair_loop.h>
+#include <softpack/contact/hookean_disc_law.h>
 #include <softpack/contact/hertz_mindlin.h>
 #include <softpack/dynamics/dem_solver.h>
 #include <softpack/dynamics/time_step.h>
