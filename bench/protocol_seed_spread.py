@@ -2,14 +2,14 @@
 """Does a protocol change move the jammed state? (issue 12, item 2)
 
 Runs the jammed states of N = 1000 packings for kappa in {0, 0.4}, mu in {0.1, 10}, seeds 1..3,
-under two protocols: "0.4" (softpack 0.4: Loose strain rate = 0, Relaxation = dynamics) and "new"
-(the defaults now: the loose stage at 50/s, FIRE once sigma0 is held). Then, per scene and measure
-(phi, z, eta, n, alpha, m, S), the mean and the seed spread (min..max) of each protocol, and
-whether the new mean lies within the old seed spread. Writes bench/results/protocol_seed_spread.csv
+under four protocols: "0.4" (softpack 0.4's, still the default: Loose strain rate = 0, Relaxation =
+dynamics), "loose" (the loose stage at 50/s alone), "fire" (FIRE once sigma0 is held, alone) and
+"new" (both). Then, per scene and measure (phi, z, eta, n, alpha, m, S), the mean and the seed
+spread (min..max) of each protocol, and whether each mean lies within softpack 0.4's seed spread. Writes bench/results/protocol_seed_spread.csv
 (one row per run) and .md (the table doc/validation.md shows).
 
 Resumable: a run with a summary.json is not run again. Runs RUNS at a time, one thread each.
-Usage: bench/protocol_seed_spread.py [--runs 2] [--n 1000] [--seeds 3] [--only new|0.4] [--kappa K]
+Usage: bench/protocol_seed_spread.py [--runs 2] [--n 1000] [--seeds 3] [--only 0.4,loose,fire,new] [--kappa K]
 """
 import argparse, json, os, subprocess, sys, time
 from concurrent.futures import ThreadPoolExecutor
@@ -24,9 +24,11 @@ ap.add_argument("--kappa", type=float, default=None, help="run only this soft fr
 ap.add_argument("--softpack", default=os.path.join(root, "build", "softpack"))
 args = ap.parse_args()
 
-protocols = {"0.4": "  set Loose strain rate = 0\n  set Relaxation = dynamics\n", "new": "",
+protocols = {"0.4": "  set Loose strain rate = 0\n  set Relaxation = dynamics\n",
+             "new": "  set Loose strain rate = 50\n  set Relaxation = FIRE\n",
              # each change alone
-             "loose": "  set Relaxation = dynamics\n", "fire": "  set Loose strain rate = 0\n"}
+             "loose": "  set Loose strain rate = 50\n  set Relaxation = dynamics\n",
+             "fire": "  set Loose strain rate = 0\n  set Relaxation = FIRE\n"}
 scenes = [(k, m) for k in (0.0, 0.4) for m in (0.1, 10.0)]
 work = os.path.join(root, "bench", "results", "tmp", "protocol_seed_spread")
 measures = [("phi", "summary", "phi"), ("z", "summary", "z"), ("eta", "summary", "eta"),

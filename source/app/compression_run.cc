@@ -82,10 +82,11 @@ namespace softpack
     class EtaEstimate
     {
     public:
-      // φ at σ₀ = 1 MPa of this repository's runs, nearly linear in κ (hard discs 0.81, κ = 0.2
-      // 0.866, κ = 0.4 0.90; doc/validation.md); the loose stage ends about 0.06 below it.
+      // φ at σ₀ = 1 MPa of this repository's runs, nearly linear in κ, ±0.02 with μ (hard discs
+      // 0.814 at μ = 0.1 and 0.783 at μ = 10, κ = 0.2 0.867 at μ = 0.1, κ = 0.4 0.865 at μ = 10;
+      // doc/validation.md); the loose stage ends about 0.06 below it.
       explicit EtaEstimate(const double soft_fraction)
-        : phi_jammed(std::min(0.95, 0.815 + 0.23 * soft_fraction))
+        : phi_jammed(std::min(0.95, 0.80 + 0.2 * soft_fraction))
         , phi_loose_end(phi_jammed - 0.06)
       {}
 

@@ -1,8 +1,8 @@
 // FIRE (dynamics/fire_relaxation.h) on a small overlapping packing between fixed walls: the
 // power and mass-metric norms the solver reports are the sums they claim to be, a stop zeroes
 // every velocity, and FIRE brings the packing to force balance in fewer steps than the damped
-// dynamics alone (470 against 4110 steps when written; the reason it is the default relaxation
-// once σ₀ is held).
+// dynamics alone (470 against 4110 steps when written; the reason to relax with it once σ₀ is
+// held, Compression/Relaxation = FIRE).
 #include <softpack/base/parameters.h>
 #include <softpack/contact/contact_law.h>
 #include <softpack/dynamics/dem_solver.h>
