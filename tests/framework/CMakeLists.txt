@@ -1,5 +1,5 @@
 # softpack as a framework (doc/framework.md): the build tree installed into a fresh prefix
-# (framework/install, the fixture), then a small external project and the tutorial step-6, each a
+# (framework/install, the fixture), then a small external project and the tutorials step-6 and step-7, each a
 # project of its own with find_package(softpack), configured, built and run against that install.
 # Label `framework`: `ctest -L framework`. The two builds compile against deal.II (≈ 20 s each).
 find_program(SOFTPACK_NUMDIFF numdiff REQUIRED)
@@ -15,7 +15,8 @@ add_test(NAME framework/install
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(framework/install PROPERTIES FIXTURES_SETUP softpack_install LABELS framework TIMEOUT 120)
 
-file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/external_project ${CMAKE_CURRENT_BINARY_DIR}/step-6)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/external_project ${CMAKE_CURRENT_BINARY_DIR}/step-6
+                    ${CMAKE_CURRENT_BINARY_DIR}/step-7)
 add_test(NAME framework/external_project
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build_against_install.sh external_project
           ${CMAKE_CURRENT_SOURCE_DIR}/external_project ${_prefix} ${CMAKE_BUILD_TYPE}
@@ -27,5 +28,12 @@ add_test(NAME framework/step-6
           ${CMAKE_CURRENT_SOURCE_DIR}/step-6.output ${SOFTPACK_NUMDIFF} ${_prefix}/${CMAKE_INSTALL_BINDIR}/softpack
           ${_snapshot}
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/step-6)
-set_tests_properties(framework/external_project framework/step-6 PROPERTIES
+# step-7: a Gent law of its own, registered by name, on the single grain against neo-Hookean;
+# shortened (89 nodes, five load steps to P/E = 0.2, tests/framework/step-7.prm).
+add_test(NAME framework/step-7
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build_against_install.sh step-7
+          ${CMAKE_SOURCE_DIR}/tutorials/step-7 ${_prefix} ${CMAKE_BUILD_TYPE}
+          ${CMAKE_CURRENT_SOURCE_DIR}/step-7.output ${SOFTPACK_NUMDIFF} ${CMAKE_CURRENT_SOURCE_DIR}/step-7.prm
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/step-7)
+set_tests_properties(framework/external_project framework/step-6 framework/step-7 PROPERTIES
   FIXTURES_REQUIRED softpack_install LABELS framework TIMEOUT 300)
