@@ -1,7 +1,7 @@
 # softpack as a framework (doc/framework.md): the build tree installed into a fresh prefix
 # (framework/install, the fixture), then a small external project and the tutorials step-6 and step-7, each a
 # project of its own with find_package(softpack), configured, built and run against that install.
-# Label `framework`: `ctest -L framework`. The two builds compile against deal.II (≈ 20 s each).
+# Label `framework`: `ctest -L framework`. The three builds compile against deal.II (≈ 12–20 s each).
 find_program(SOFTPACK_NUMDIFF numdiff REQUIRED)
 set(_prefix ${CMAKE_CURRENT_BINARY_DIR}/prefix)
 # The jammed N = 1000 packing of the study (κ = 0.05, μ = 0.01): analysed by the installed

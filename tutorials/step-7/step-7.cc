@@ -170,7 +170,8 @@ namespace step7
   // subsection, so each J_m becomes a law of its own name, "Gent (Jm 5)", whose factory keeps
   // its J_m (and the record of how close the law came to it). Registered before a prm file is
   // read, a name is as good as a built-in one: a prm file may say
-  // `set Material law = Gent (Jm 5)`, and `softpack --print-parameters` would list it.
+  // `set Material law = Gent (Jm 5)` (read by this program: the softpack executable has not
+  // registered it), and the registry's list(), which --print-parameters prints, has it.
   std::string gent_name(const double jm)
   {
     std::ostringstream s;
