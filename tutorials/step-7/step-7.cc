@@ -196,7 +196,7 @@ namespace step7
   // compression, shear and rotation mixed):
   // - P(I) = 0: the reference state is stress free;
   // - P = dW/dF, part by part, against central differences of W (step h = 1e-6: the error is
-  //   round-off plus h^2 terms, about 1e-9 relative);
+  //   round-off over h plus h^2 terms, about 1e-10 relative here);
   // - for J_m = 1e6 the Gent stress is the built-in neo-Hookean one (made by the registry, as the
   //   scene makes it) up to terms of order (tr C - 2)/J_m.
   // It returns the largest relative errors; main() stops if one is above its bound.
@@ -216,9 +216,8 @@ namespace step7
       {{1.1, 0.2, -0.1, 0.9}}, {{0.85, 0.0, 0.0, 1.15}}, {{0.9, 0.3, 0.0, 1.05}}, {{0.96, -0.28, 0.28, 0.96}}};
 
     LawCheck c;
-    for (const auto &P : {gent.first_piola_kirchhoff(identity)})
-      for (const double v : P)
-        c.stress_at_identity = std::max(c.stress_at_identity, std::abs(v) / G);
+    for (const double v : gent.first_piola_kirchhoff(identity))
+      c.stress_at_identity = std::max(c.stress_at_identity, std::abs(v) / G);
 
     for (const auto &F : deformations)
       {
