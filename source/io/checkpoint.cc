@@ -3,6 +3,8 @@
 
 #include <hdf5.h>
 
+#include "quiet_hdf5.h"
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -16,19 +18,6 @@ namespace softpack
   {
     const std::string format_name    = "softpack-checkpoint";
     constexpr int     format_version = 1;
-
-    // HDF5's error stack off while it lives (no HDF5-DIAG lines on the terminal).
-    struct QuietHdf5
-    {
-      H5E_auto2_t handler = nullptr;
-      void *      data    = nullptr;
-      QuietHdf5()
-      {
-        H5Eget_auto2(H5E_DEFAULT, &handler, &data);
-        H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-      }
-      ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, handler, data); }
-    };
 
     struct Failure
     {

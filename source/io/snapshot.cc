@@ -6,6 +6,8 @@
 
 #include <hdf5.h>
 
+#include "quiet_hdf5.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -32,19 +34,6 @@ namespace softpack
       else
         g.write_dataset(name, v);
     }
-
-    // HDF5's error stack off while it lives (no HDF5-DIAG lines on the terminal).
-    struct QuietHdf5
-    {
-      H5E_auto2_t handler = nullptr;
-      void *      data    = nullptr;
-      QuietHdf5()
-      {
-        H5Eget_auto2(H5E_DEFAULT, &handler, &data);
-        H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-      }
-      ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, handler, data); }
-    };
 
     /** What makes a snapshot unusable; the message is completed by read_snapshot. */
     struct Problem
