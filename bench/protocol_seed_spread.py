@@ -9,7 +9,7 @@ spread (min..max) of each protocol, and whether each mean lies within softpack 0
 (one row per run) and .md (the table doc/validation.md shows).
 
 Resumable: a run with a summary.json is not run again. Runs RUNS at a time, one thread each.
-Usage: bench/protocol_seed_spread.py [--runs 2] [--n 1000] [--seeds 3] [--only 0.4,loose,fire,new] [--kappa K]
+Usage: bench/protocol_seed_spread.py [--runs 2] [--n 1000] [--seeds 3] [--only 0.4,loose,fire,new] [--kappa K] [--report]
 """
 import argparse, json, os, subprocess, sys, time
 from concurrent.futures import ThreadPoolExecutor
@@ -21,6 +21,7 @@ ap.add_argument("--n", type=int, default=1000)
 ap.add_argument("--seeds", type=int, default=3)
 ap.add_argument("--only", default=None, help="comma-separated protocols to run (0.4, new, loose, fire)")
 ap.add_argument("--kappa", type=float, default=None, help="run only this soft fraction")
+ap.add_argument("--report", action="store_true", help="run nothing: the table of the runs there are")
 ap.add_argument("--softpack", default=os.path.join(root, "build", "softpack"))
 args = ap.parse_args()
 
@@ -60,7 +61,7 @@ def run(job):
 
 
 jobs = [(p, k, m, s) for p in protocols for (k, m) in scenes for s in range(1, args.seeds + 1)
-        if (args.only is None or p in args.only.split(",")) and args.kappa in (None, k)]
+        if (args.only is None or p in args.only.split(",")) and args.kappa in (None, k) and not args.report]
 # The slow ones (old protocol, soft) first, so the two slots stay busy to the end.
 jobs.sort(key=lambda j: (j[0] != "0.4", -j[1], -j[2]))
 with ThreadPoolExecutor(args.runs) as ex:
