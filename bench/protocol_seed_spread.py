@@ -22,6 +22,7 @@ ap.add_argument("--seeds", type=int, default=3)
 ap.add_argument("--only", default=None, help="comma-separated protocols to run (0.4, new, loose, fire)")
 ap.add_argument("--kappa", type=float, default=None, help="run only this soft fraction")
 ap.add_argument("--report", action="store_true", help="run nothing: the table of the runs there are")
+ap.add_argument("--mus", default="0.1,10", help="friction coefficients (comma-separated)")
 ap.add_argument("--softpack", default=os.path.join(root, "build", "softpack"))
 args = ap.parse_args()
 
@@ -30,7 +31,7 @@ protocols = {"0.4": "  set Loose strain rate = 0\n  set Relaxation = dynamics\n"
              # each change alone
              "loose": "  set Loose strain rate = 50\n  set Relaxation = dynamics\n",
              "fire": "  set Loose strain rate = 0\n  set Relaxation = FIRE\n"}
-scenes = [(k, m) for k in (0.0, 0.4) for m in (0.1, 10.0)]
+scenes = [(k, float(m)) for k in (0.0, 0.4) for m in args.mus.split(",")]
 work = os.path.join(root, "bench", "results", "tmp", "protocol_seed_spread")
 measures = [("phi", "summary", "phi"), ("z", "summary", "z"), ("eta", "summary", "eta"),
             ("n", "analysis", "mean_cell_order"), ("alpha", "analysis", "gamma_alpha"),
