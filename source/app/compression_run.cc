@@ -103,20 +103,27 @@ namespace softpack
           eta = (strain(phi, phi_loose_end) / loose_rate + strain(std::max(phi, phi_loose_end), phi_jammed) / max_rate) /
                 dt / steps_per_second;
         else if (pressure_over_sigma0 < 0.5 && phi < phi_jammed)
-          eta = strain(phi, phi_jammed) / max_rate / dt / steps_per_second;
+          {
+            // The servo runs below ε̇₀ once contacts carry load: the rate φ grew at since the last
+            // line, where it is known, else ε̇₀.
+            eta = strain(phi, phi_jammed) / max_rate / dt / steps_per_second;
+            if (phi_last > 0 && phi > phi_last && elapsed > wall_last)
+              eta = std::max(eta, std::log(phi_jammed / phi) / (std::log(phi / phi_last) / (elapsed - wall_last)));
+          }
         else if (ke_last > jam.kinetic_energy_per_particle && jam.kinetic_energy_threshold > 0)
           {
             const double rate = std::log(ke_last / jam.kinetic_energy_per_particle) / (elapsed - wall_last);
             eta = std::max(0.0, std::log(jam.kinetic_energy_per_particle / jam.kinetic_energy_threshold) / rate);
           }
         ke_last   = jam.kinetic_energy_per_particle;
+        phi_last  = phi;
         wall_last = elapsed;
         return eta;
       }
 
     private:
       const double phi_jammed, phi_loose_end;
-      double       ke_last = -1, wall_last = 0;
+      double       ke_last = -1, phi_last = -1, wall_last = 0;
     };
   } // namespace
 
