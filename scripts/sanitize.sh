@@ -34,7 +34,10 @@ echo "sanitize: build $((built - start)) s"
 # tests/fuzz/inputs get more time (SOFTPACK_FUZZ_TIMEOUT): the Debug build with ASan runs a
 # case several times slower; they end with _exit, so LeakSanitizer checks only the cases that
 # run the executable.
-export ASAN_OPTIONS="abort_on_error=1:halt_on_error=1:${ASAN_OPTIONS:-}"
+# allocator_may_return_null: a damaged snapshot can make libhdf5 ask for 2^63 bytes; as in the
+# Release build, malloc then returns null and HDF5 reports an error that softpack turns into one
+# line, where ASan's default would abort. scripts/asan.supp: reports from inside libhdf5.
+export ASAN_OPTIONS="abort_on_error=1:halt_on_error=1:allocator_may_return_null=1:suppressions=$PWD/scripts/asan.supp:${ASAN_OPTIONS:-}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
 export SOFTPACK_FUZZ_TIMEOUT="${SOFTPACK_FUZZ_TIMEOUT:-120}"
 

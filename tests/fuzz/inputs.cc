@@ -103,6 +103,30 @@ namespace
    * nothing in the file betrays runs into the instability check, which stops it and saves its last
    * good state (the checkpoint has no checksum; doc/user-guide.md, "Checkpoints and resuming an interrupted run").
    */
+  /**
+   * stderr without the lines AddressSanitizer adds under scripts/sanitize.sh: with
+   * allocator_may_return_null=1 it notes each allocation it refuses ("==PID==WARNING:
+   * AddressSanitizer failed to allocate ..."; libhdf5 asks for 2^63 bytes on some damaged files,
+   * and then reports an error). Those lines are the sanitizer's, not softpack's; nothing else is
+   * dropped, and the Release build never writes them.
+   */
+  std::string without_sanitizer_notes(const std::string &err)
+  {
+    std::string kept;
+    std::size_t begin = 0;
+    while (begin < err.size())
+      {
+        std::size_t end = err.find('\n', begin);
+        end             = end == std::string::npos ? err.size() : end + 1;
+        const std::string line = err.substr(begin, end - begin);
+        const bool note = line.rfind("==", 0) == 0 && line.find("==WARNING: AddressSanitizer failed to allocate") != std::string::npos;
+        if (!note)
+          kept += line;
+        begin = end;
+      }
+    return kept;
+  }
+
   Outcome run_case(const std::vector<std::string> &args, const Mode mode, const bool may_stop = false)
   {
     std::fflush(nullptr);
@@ -138,7 +162,7 @@ namespace
     int status = 0;
     waitpid(pid, &status, 0);
     Outcome           o;
-    const std::string err = read("case.stderr");
+    const std::string err = without_sanitizer_notes(read("case.stderr"));
     if (WIFSIGNALED(status))
       {
         o.code    = -WTERMSIG(status);
