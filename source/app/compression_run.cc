@@ -318,8 +318,9 @@ namespace softpack
           {
             // A gas of stiff bodies with a velocity-independent restitution compressed at the rate
             // ε̇ is the gas compressed at ε̇₀ seen in a time ε̇/ε̇₀ faster: the same configurations,
-            // velocities ε̇/ε̇₀ larger. Scaling the velocities by ε̇₀/ε̇ hands the loaded stage the
-            // state the slow compression would have reached (doc/theory.md).
+            // velocities ε̇/ε̇₀ larger. Scaling the velocities by ε̇₀/ε̇ is meant to hand the loaded
+            // stage the state the slow compression would have reached; measured, it does not
+            // quite (z̄ 0.02 lower; doc/theory.md, doc/validation.md), so the stage is off by default.
             solver.steer_velocities(servo.max_strain_rate / loose_servo.max_strain_rate, 0);
             loose       = false;
             loose_steps = step - first_step;
