@@ -23,7 +23,7 @@ namespace softpack
     public:
       explicit MixtureScene(const Parameters &p)
         : material(material_laws().create(p.soft_material.law, p.soft_material))
-        , shape(p.soft_bodies.refinements, p.soft_bodies.degree)
+        , shape(p.soft_bodies.refinements, p.soft_bodies.degree, p.soft_bodies.boundary_refinements)
         , soft(shape, material, p.particles.density, p.soft_bodies.selective_integration)
       {
         generate_random_gas(p.particles, discs, domain);

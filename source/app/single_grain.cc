@@ -33,7 +33,7 @@ namespace softpack
     const double E = p.soft_material.youngs_modulus;
     const double R = 0.5 * p.particles.mean_diameter, rho = p.particles.density;
     const std::shared_ptr<const MaterialLaw> law = material_laws().create(p.soft_material.law, p.soft_material);
-    const SoftBodyTemplate shape(p.soft_bodies.refinements, p.soft_bodies.degree);
+    const SoftBodyTemplate shape(p.soft_bodies.refinements, p.soft_bodies.degree, p.soft_bodies.boundary_refinements);
     SoftBodies             grain(shape, law, rho, p.soft_bodies.selective_integration);
     grain.add_body(0, 0, R);
 

@@ -155,6 +155,11 @@ namespace softpack
     prm.declare_entry("Element degree", "2", Integer(1, 4),
                       "Degree of the FE_Q elements and of the mapping of the curved boundary "
                       "(2: 89 nodes at 1 refinement, 337 at 2).");
+    prm.declare_entry("Boundary refinements", "0", Integer(0, 5),
+                      "Further cuts of the cells on the boundary, along the boundary only (anisotropic "
+                      "refinement after the global ones): each doubles the boundary faces and leaves the "
+                      "interior coarse; the nodes where a cut cell meets an uncut one hang (interpolated "
+                      "from the coarse face). 0: a uniform mesh. doc/validation.md charts the choices.");
     prm.declare_entry("Safety factor", "0.5", Double(0, 10),
                       "Soft-body time step over 2/ω_max (stable below 1; larger values are accepted to "
                       "show what happens) (ω_max by power iteration on the template, "
@@ -185,6 +190,7 @@ namespace softpack
     prm.enter_subsection("Soft bodies");
     refinements   = prm.get_integer("Refinements");
     degree        = prm.get_integer("Element degree");
+    boundary_refinements = prm.get_integer("Boundary refinements");
     safety_factor = prm.get_double("Safety factor");
     selective_integration = prm.get("Integration") == "selective reduced";
     solver                = prm.get("Solver");

@@ -16,6 +16,17 @@ namespace softpack
   {
     // Direction each wall pushes a body: left +x, right −x, bottom +y, top −y.
     constexpr double push_x[4] = {1, -1, 0, 0}, push_y[4] = {0, 0, 1, -1};
+
+    /** The free nodes (with weights) that node @p k of the expanded numbering follows: itself, or a hanging node's masters. */
+    template <typename F>
+    void for_each_master(const SoftBodyTemplate &tpl, const unsigned int k, F &&f)
+    {
+      if (k < tpl.n_nodes())
+        return f(k, 1.0);
+      const unsigned int h = k - tpl.n_nodes();
+      for (unsigned int j = tpl.hanging_start[h]; j < tpl.hanging_start[h + 1]; ++j)
+        f(tpl.hanging_master[j], tpl.hanging_weight[j]);
+    }
   } // namespace
 
   QuasiStaticSolver::QuasiStaticSolver(SoftBodies &b, const double k, const double k_d, const unsigned int m)
@@ -28,15 +39,20 @@ namespace softpack
     const SoftBodyTemplate &tpl     = bodies.shape();
     const unsigned int      n_shape = tpl.nodes_per_cell();
     DynamicSparsityPattern  dsp(2 * bodies.n_nodes());
-    std::vector<types::global_dof_index> dofs(2 * n_shape);
+    std::vector<types::global_dof_index> dofs;
     for (std::size_t body = 0; body < bodies.n_bodies(); ++body)
       for (std::size_t c = 0; c < tpl.n_cells(); ++c)
         {
+          dofs.clear();
           for (unsigned int a = 0; a < n_shape; ++a)
-            for (unsigned int i = 0; i < 2; ++i)
-              dofs[2 * a + i] = 2 * (bodies.first_node(body) + tpl.cell_nodes[c * n_shape + a]) + i;
+            for_each_master(tpl, tpl.cell_nodes[c * n_shape + a], [&](const unsigned int k, double) {
+              for (unsigned int i = 0; i < 2; ++i)
+                dofs.push_back(2 * (bodies.first_node(body) + k) + i);
+            });
+          std::sort(dofs.begin(), dofs.end());
+          dofs.erase(std::unique(dofs.begin(), dofs.end()), dofs.end());
           for (const auto row : dofs)
-            dsp.add_entries(row, dofs.begin(), dofs.end());
+            dsp.add_entries(row, dofs.begin(), dofs.end(), true);
         }
     // The disc penalty couples the two nodes of a boundary segment: neighbours on one face of one
     // cell, so already there (checked for Q2 at 1 and 2 refinements); added anyway, for any template.
@@ -114,17 +130,21 @@ namespace softpack
     FullMatrix<double>      k_local(n_local, n_local);
     std::vector<types::global_dof_index> dofs(n_local);
     std::vector<double>     ex(n_shape), ey(n_shape);
+    std::vector<double>     xe(tpl.n_expanded_nodes()), ye(tpl.n_expanded_nodes());
     for (std::size_t body = 0; body < bodies.n_bodies(); ++body)
       {
         const std::size_t offset = bodies.first_node(body);
         const double      inv_r  = 1 / bodies.radius[body];
+        tpl.expand(&bodies.x[offset], &bodies.y[offset], xe.data(), ye.data());
         for (std::size_t c = 0; c < tpl.n_cells(); ++c)
           {
             const unsigned int *nodes = &tpl.cell_nodes[c * n_shape];
+            bool                hanging = false;
             for (unsigned int a = 0; a < n_shape; ++a)
               {
-                ex[a] = bodies.x[offset + nodes[a]], ey[a] = bodies.y[offset + nodes[a]];
+                ex[a] = xe[nodes[a]], ey[a] = ye[nodes[a]];
                 dofs[2 * a] = 2 * (offset + nodes[a]), dofs[2 * a + 1] = 2 * (offset + nodes[a]) + 1;
+                hanging = hanging || nodes[a] >= tpl.n_nodes();
               }
             k_local = 0;
             for (const bool volumetric : {false, true})
@@ -163,7 +183,18 @@ namespace softpack
                       }
                   }
               }
-            matrix.add(dofs, k_local);
+            if (!hanging)
+              matrix.add(dofs, k_local);
+            else // Cᵀ K C: each row and column to the free nodes it follows
+              for (unsigned int a = 0; a < n_shape; ++a)
+                for_each_master(tpl, nodes[a], [&](const unsigned int ka, const double wa) {
+                  for (unsigned int b = 0; b < n_shape; ++b)
+                    for_each_master(tpl, nodes[b], [&](const unsigned int kb, const double wb) {
+                      for (unsigned int i = 0; i < 2; ++i)
+                        for (unsigned int k = 0; k < 2; ++k)
+                          matrix.add(2 * (offset + ka) + i, 2 * (offset + kb) + k, wa * wb * k_local(2 * a + i, 2 * b + k));
+                    });
+                });
           }
 
         // Wall penalty on the active face points (see the class documentation).

@@ -11,6 +11,62 @@
 
 namespace softpack
 {
+  namespace
+  {
+    /**
+     * One body as the cells see it: its positions on every node of its cells, and where the
+     * cells' forces go. Without hanging nodes these are the body's own slots; with them, an
+     * expanded copy whose forces finish() condenses onto the free nodes.
+     */
+    class CellView
+    {
+    public:
+      explicit CellView(const SoftBodyTemplate &t)
+        : tpl(t)
+      {
+        if (tpl.has_hanging_nodes())
+          for (auto *v : {&xe, &ye, &fxe, &fye})
+            v->resize(tpl.n_expanded_nodes());
+      }
+      /** Points x, y at the body's positions (its first free node at @p bx, @p by). */
+      void positions(const double *bx, const double *by)
+      {
+        if (!tpl.has_hanging_nodes())
+          {
+            x = bx, y = by;
+            return;
+          }
+        tpl.expand(bx, by, xe.data(), ye.data());
+        x = xe.data(), y = ye.data();
+      }
+      /** Points fx, fy where the cells add their forces, bound for the body's slots at @p bfx, @p bfy. */
+      void forces(double *bfx, double *bfy)
+      {
+        out_x = bfx, out_y = bfy;
+        if (!tpl.has_hanging_nodes())
+          {
+            fx = bfx, fy = bfy;
+            return;
+          }
+        std::fill(fxe.begin(), fxe.end(), 0.0);
+        std::fill(fye.begin(), fye.end(), 0.0);
+        fx = fxe.data(), fy = fye.data();
+      }
+      void finish() const
+      {
+        if (tpl.has_hanging_nodes())
+          tpl.condense(fxe.data(), fye.data(), out_x, out_y);
+      }
+      const double *x = nullptr, *y = nullptr;
+      double       *fx = nullptr, *fy = nullptr;
+
+    private:
+      const SoftBodyTemplate &tpl;
+      std::vector<double>     xe, ye, fxe, fye;
+      double                 *out_x = nullptr, *out_y = nullptr;
+    };
+  } // namespace
+
   SoftBodies::SoftBodies(const SoftBodyTemplate &t, const NeoHookean &material, const double rho,
                          const bool selective_integration)
     : SoftBodies(t, std::make_shared<const NeoHookeanLaw>(material), rho, selective_integration)
@@ -65,7 +121,7 @@ namespace softpack
     const auto         &volumetric = selective ? tpl.reduced : tpl.full;
     soft_kernel::Batch  common{};
     common.n_shape    = tpl.nodes_per_cell();
-    common.n_nodes    = tpl.n_nodes();
+    common.n_nodes    = tpl.n_expanded_nodes();
     common.n_cells    = tpl.n_cells();
     common.cell_nodes = tpl.cell_nodes.data();
     common.n_full     = tpl.full.n_points;
@@ -76,6 +132,13 @@ namespace softpack
     common.G = material().shear_modulus(), common.lambda = material().lambda();
     parallel::for_each_chunk(n_batches, 1, [&](std::size_t, const std::size_t begin, const std::size_t end) {
       thread_local std::vector<double> scratch;
+      // With hanging nodes the kernel runs on expanded copies of the bodies (one per lane),
+      // condensed onto the free nodes after it.
+      thread_local std::vector<double> expanded;
+      const bool        hanging = tpl.has_hanging_nodes();
+      const std::size_t n_exp   = tpl.n_expanded_nodes();
+      if (hanging)
+        expanded.resize(4 * lanes * n_exp);
       for (std::size_t batch = begin; batch < end; ++batch)
         {
           soft_kernel::Batch b = common;
@@ -85,8 +148,21 @@ namespace softpack
             {
               const std::size_t o = first_node(first + l);
               b.x[l] = &x[o], b.y[l] = &y[o], b.fx[l] = &fx[o], b.fy[l] = &fy[o], b.r[l] = radius[first + l];
+              if (hanging)
+                {
+                  double *e = &expanded[4 * l * n_exp];
+                  tpl.expand(&x[o], &y[o], e, e + n_exp);
+                  b.x[l] = e, b.y[l] = e + n_exp, b.fx[l] = e + 2 * n_exp, b.fy[l] = e + 3 * n_exp;
+                }
             }
           soft_kernel::run(b, scratch);
+          if (hanging)
+            for (unsigned int l = 0; l < b.n_lanes; ++l)
+              {
+                const std::size_t o = first_node(first + l);
+                const double     *e = &expanded[4 * l * n_exp];
+                tpl.condense(e + 2 * n_exp, e + 3 * n_exp, &fx[o], &fy[o]);
+              }
           batch_min_j[batch] = std::numeric_limits<double>::max();
           for (unsigned int l = 0; l < b.n_lanes; ++l)
             if (b.min_j[l] < batch_min_j[batch])
@@ -112,17 +188,20 @@ namespace softpack
     std::vector<double> body_min_j(n_bodies(), std::numeric_limits<double>::max());
     parallel::for_each_chunk(n_bodies(), 1, [&](std::size_t, const std::size_t begin, const std::size_t end) {
       std::vector<double> ex(n_shape), ey(n_shape), gx(n_shape), gy(n_shape);
+      CellView            view(tpl);
       for (std::size_t b = begin; b < end; ++b)
         {
           const std::size_t offset = first_node(b);
           const double      r = radius[b], inv_r = 1 / r;
+          view.positions(&x[offset], &y[offset]);
+          view.forces(&fx[offset], &fy[offset]);
           for (std::size_t c = 0; c < tpl.n_cells(); ++c)
             {
               const unsigned int *nodes = &tpl.cell_nodes[c * n_shape];
               for (unsigned int a = 0; a < n_shape; ++a)
                 {
-                  ex[a] = x[offset + nodes[a]];
-                  ey[a] = y[offset + nodes[a]];
+                  ex[a] = view.x[nodes[a]];
+                  ey[a] = view.y[nodes[a]];
                   gx[a] = gy[a] = 0;
                 }
               // The full rule carries P_full, the reduced one P_reduced (both the full rule without
@@ -157,10 +236,11 @@ namespace softpack
                 }
               for (unsigned int a = 0; a < n_shape; ++a)
                 {
-                  fx[offset + nodes[a]] += gx[a];
-                  fy[offset + nodes[a]] += gy[a];
+                  view.fx[nodes[a]] += gx[a];
+                  view.fy[nodes[a]] += gy[a];
                 }
             }
+          view.finish();
         }
     });
     double min_j = std::numeric_limits<double>::max();
@@ -181,18 +261,21 @@ namespace softpack
     fx.assign(n_nodes(), 0.0);
     fy.assign(n_nodes(), 0.0);
     std::vector<double> ex(n_shape), ey(n_shape), gx(n_shape), gy(n_shape);
+    CellView            view(tpl);
 
     for (std::size_t b = 0; b < n_bodies(); ++b)
       {
         const std::size_t offset = first_node(b);
         const double      r = radius[b], inv_r = 1 / r;
+        view.positions(&x[offset], &y[offset]);
+        view.forces(&fx[offset], &fy[offset]);
         for (std::size_t c = 0; c < tpl.n_cells(); ++c)
           {
             const unsigned int *nodes = &tpl.cell_nodes[c * n_shape];
             for (unsigned int a = 0; a < n_shape; ++a)
               {
-                ex[a] = x[offset + nodes[a]];
-                ey[a] = y[offset + nodes[a]];
+                ex[a] = view.x[nodes[a]];
+                ey[a] = view.y[nodes[a]];
                 gx[a] = gy[a] = 0;
               }
             // One pass per rule: the full rule carries G(F − F⁻ᵀ), the reduced one λ ln J F⁻ᵀ.
@@ -241,10 +324,11 @@ namespace softpack
               }
             for (unsigned int a = 0; a < n_shape; ++a)
               {
-                fx[offset + nodes[a]] += gx[a];
-                fy[offset + nodes[a]] += gy[a];
+                view.fx[nodes[a]] += gx[a];
+                view.fy[nodes[a]] += gy[a];
               }
           }
+        view.finish();
       }
     return min_j;
   }
@@ -314,9 +398,11 @@ namespace softpack
     const unsigned int n_shape = tpl.nodes_per_cell();
     const double       G = law->shear_modulus(), lambda = law->lambda();
     double             w_sum = 0;
+    CellView           view(tpl);
     for (std::size_t b = 0; b < n_bodies(); ++b)
       {
         const std::size_t offset = first_node(b);
+        view.positions(&x[offset], &y[offset]);
         const double      inv_r = 1 / radius[b], r2 = radius[b] * radius[b];
         for (std::size_t c = 0; c < tpl.n_cells(); ++c)
           for (const bool volumetric : {false, true})
@@ -328,11 +414,11 @@ namespace softpack
                   double F00 = 0, F01 = 0, F10 = 0, F11 = 0;
                   for (unsigned int a = 0; a < n_shape; ++a)
                     {
-                      const unsigned int k = offset + tpl.cell_nodes[c * n_shape + a];
-                      F00 += x[k] * rule.grad_x[cq * n_shape + a];
-                      F01 += x[k] * rule.grad_y[cq * n_shape + a];
-                      F10 += y[k] * rule.grad_x[cq * n_shape + a];
-                      F11 += y[k] * rule.grad_y[cq * n_shape + a];
+                      const unsigned int k = tpl.cell_nodes[c * n_shape + a];
+                      F00 += view.x[k] * rule.grad_x[cq * n_shape + a];
+                      F01 += view.x[k] * rule.grad_y[cq * n_shape + a];
+                      F10 += view.y[k] * rule.grad_x[cq * n_shape + a];
+                      F11 += view.y[k] * rule.grad_y[cq * n_shape + a];
                     }
                   F00 *= inv_r, F01 *= inv_r, F10 *= inv_r, F11 *= inv_r;
                   double density_w;
@@ -357,6 +443,8 @@ namespace softpack
     const unsigned int n_shape = tpl.nodes_per_cell();
     const std::size_t  offset  = first_node(b);
     double             a_sum   = 0;
+    CellView           view(tpl);
+    view.positions(&x[offset], &y[offset]);
     for (std::size_t c = 0; c < tpl.n_cells(); ++c)
       for (unsigned int q = 0; q < tpl.full.n_points; ++q)
         {
@@ -364,11 +452,11 @@ namespace softpack
           double F00 = 0, F01 = 0, F10 = 0, F11 = 0;
           for (unsigned int a = 0; a < n_shape; ++a)
             {
-              const unsigned int k = offset + tpl.cell_nodes[c * n_shape + a];
-              F00 += x[k] * tpl.full.grad_x[cq * n_shape + a];
-              F01 += x[k] * tpl.full.grad_y[cq * n_shape + a];
-              F10 += y[k] * tpl.full.grad_x[cq * n_shape + a];
-              F11 += y[k] * tpl.full.grad_y[cq * n_shape + a];
+              const unsigned int k = tpl.cell_nodes[c * n_shape + a];
+              F00 += view.x[k] * tpl.full.grad_x[cq * n_shape + a];
+              F01 += view.x[k] * tpl.full.grad_y[cq * n_shape + a];
+              F10 += view.y[k] * tpl.full.grad_x[cq * n_shape + a];
+              F11 += view.y[k] * tpl.full.grad_y[cq * n_shape + a];
             }
           // J dA with ∇ = g/r and dA = w r²: (F·/r²) w r² = det of the raw sums × w.
           a_sum += (F00 * F11 - F01 * F10) * tpl.full.weight[cq];

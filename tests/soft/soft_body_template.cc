@@ -8,6 +8,7 @@
 #include <softpack/soft/soft_force_kernel.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
@@ -124,6 +125,109 @@ namespace
                       ax == bx && ay == by && a_min == b_min && a_body == b_body);
     return n_failed;
   }
+  /**
+   * Boundary-refined templates (hanging nodes): masses, boundary, the patch test (an affine map of
+   * the free nodes puts every hanging node where the map puts it, so F is the map at every
+   * quadrature point: energy W(A)·area and area det(A)·area to round-off), forces the exact
+   * gradient of the energy (the condensation is the transpose of the interpolation), and the
+   * batched kernel against the scalar one.
+   */
+  int check_boundary_refined()
+  {
+    int  n_failed = 0;
+    char line[220];
+    for (const auto [refinements, degree, cuts] : {std::array<unsigned int, 3>{1, 2, 1}, {0, 2, 2}, {0, 3, 2}, {1, 1, 2}})
+      {
+        const SoftBodyTemplate t(refinements, degree, cuts);
+        double area = 0;
+        for (const double w : t.full.weight)
+          area += w;
+        const double mass = std::accumulate(t.lumped_mass.begin(), t.lumped_mass.end(), 0.0);
+        const bool   positive_mass = *std::min_element(t.lumped_mass.begin(), t.lumped_mass.end()) > 0;
+        double       worst_radius = 0;
+        for (const auto b : t.boundary_nodes)
+          worst_radius = std::max(worst_radius, std::abs(std::hypot(t.reference_x[b], t.reference_y[b]) - 1));
+
+        // The patch test, on a body of radius 1e-3 mapped by A.
+        const NeoHookean law(5e6, 0.45);
+        SoftBodies       bodies(t, law, 1000, true);
+        bodies.add_body(0.3, -0.2, 1e-3);
+        const double A[4] = {1.1, 0.2, -0.05, 0.85}, det_a = A[0] * A[3] - A[1] * A[2];
+        for (std::size_t k = 0; k < t.n_nodes(); ++k)
+          {
+            const double X = bodies.x[k] - 0.3, Y = bodies.y[k] + 0.2;
+            bodies.x[k] = 0.3 + A[0] * X + A[1] * Y, bodies.y[k] = -0.2 + A[2] * X + A[3] * Y;
+          }
+        const double ln_j = std::log(det_a), G = law.shear_modulus(), lambda = law.lambda();
+        // Each part of W on its own rule's area (the reduced rule's differs by its quadrature error).
+        double reduced_area = 0;
+        for (const double w : t.reduced.weight)
+          reduced_area += w;
+        const double w_full = 0.5 * G * (A[0] * A[0] + A[1] * A[1] + A[2] * A[2] + A[3] * A[3] - 2 - 2 * ln_j),
+                     w_vol  = 0.5 * lambda * ln_j * ln_j;
+        const double ref_area = area * 1e-6;
+        const double energy_error =
+          std::abs(bodies.strain_energy() / ((w_full * area + w_vol * reduced_area) * 1e-6) - 1);
+        const double area_error   = std::abs(bodies.area(0) / (det_a * ref_area) - 1);
+
+        // Forces against central differences of the energy, on a randomly deformed body.
+        SoftBodies          deformed = deformed_bodies(t, true, 1, 0, 0, 5);
+        std::vector<double> fx, fy;
+        std::size_t         body;
+        deformed.internal_forces_scalar(fx, fy, body);
+        const double h = 1e-7 * deformed.radius[0];
+        double       gradient_error = 0, scale = 0;
+        for (std::size_t k = 0; k < t.n_nodes(); k += 3)
+          {
+            const double x0 = deformed.x[k];
+            deformed.x[k]   = x0 + h;
+            const double ep = deformed.strain_energy();
+            deformed.x[k]   = x0 - h;
+            const double em = deformed.strain_energy();
+            deformed.x[k]   = x0;
+            gradient_error  = std::max(gradient_error, std::abs(-(ep - em) / (2 * h) - fx[k]));
+            scale           = std::max(scale, std::abs(fx[k]));
+          }
+
+        // The batched kernel on 13 deformed bodies against the scalar one, every instruction set.
+        SoftBodies          many = deformed_bodies(t, true, 13, 0, 0, degree + cuts);
+        std::vector<double> ox, oy, nx, ny;
+        std::size_t         old_body, new_body;
+        const double        old_min     = many.internal_forces_scalar(ox, oy, old_body);
+        const auto          default_isa = soft_kernel::current();
+        double              worst = 0;
+        bool                same = true;
+        for (const auto isa : soft_kernel::supported())
+          {
+            soft_kernel::use(isa);
+            const double new_min = many.internal_forces(nx, ny, new_body);
+            worst = std::max(worst, difference(nx, ny, ox, oy));
+            same  = same && new_body == old_body && std::abs(new_min - old_min) < 1e-13;
+          }
+        soft_kernel::use(default_isa);
+
+        // Tolerances: round-off (degree 3: thin cells, gradients ~25/r, so 1e-11 as for the kernel
+        // above), but for the central differences (h = 1e-7 r: truncation ~h², and cancellation
+        // ~1e-16 W / h, a few 1e-7 of the largest force).
+        const double kernel_tol = degree <= 2 ? 1e-12 : 1e-11;
+        const bool   ok = std::abs(mass / area - 1) < 1e-12 && positive_mass && worst_radius < 1e-12 &&
+                        energy_error < kernel_tol && area_error < kernel_tol && gradient_error < 1e-6 * scale &&
+                        worst < kernel_tol && same;
+        std::snprintf(line, sizeof line,
+                      "degree %u refinements %u boundary cuts %u: %3zu nodes (%3zu hanging), %3zu cells, %3zu boundary nodes, "
+                      "area/pi %.6f, mass/area %.6f, min node distance %.4f",
+                      degree, refinements, cuts, t.n_nodes(), t.n_hanging_nodes(), t.n_cells(), t.boundary_nodes.size(),
+                      area / M_PI, mass / area, t.min_node_distance);
+        std::printf("%s\n", line);
+        n_failed += check("  masses > 0 summing to the area, boundary on the circle, patch test (energy, area), "
+                          "forces = -dW/dx, batched = scalar",
+                          ok);
+        if (!ok)
+          std::printf("  energy %.1e area %.1e gradient %.1e (of %.1e) kernel %.1e\n", energy_error, area_error,
+                      gradient_error, scale, worst);
+      }
+    return n_failed;
+  }
 } // namespace
 
 int main()
@@ -163,5 +267,6 @@ int main()
       }
     }
   n_failed += check_kernel();
+  n_failed += check_boundary_refined();
   return n_failed ? 1 : 0;
 }

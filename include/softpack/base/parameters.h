@@ -55,6 +55,7 @@ namespace softpack
   {
     unsigned int refinements = 2; // of deal.II's 5-cell disc
     unsigned int degree      = 2; // of the FE_Q elements
+    unsigned int boundary_refinements = 0; // further cuts of the boundary cells along the boundary
     double       safety_factor = 0.5; // Δt / (2/ω_max) for the soft bodies
     bool         selective_integration = true; // volumetric energy with the reduced rule
     std::string  solver = "explicit";          // explicit | implicit (quasi-static Newton)

@@ -18,13 +18,27 @@ namespace softpack
    * Locking at ν → 0.5 is avoided by selective reduced integration: the volumetric part of the
    * energy (λ/2 (ln J)²) is integrated with the reduced rule (degree points per direction), the
    * rest with the full rule (degree + 1).
+   *
+   * With @p boundary_refinements > 0 the cells on the boundary are cut along the boundary that
+   * many more times (anisotropic refinement: each cut doubles the boundary faces and leaves the
+   * interior as it is), so contacts meet a finely resolved boundary on a coarse interior. Where
+   * a cut cell meets an uncut one, the extra nodes on their shared face hang: their positions are
+   * the interpolation of the coarse face's nodes (deal.II's hanging-node constraints). The
+   * bodies store the free nodes only; a kernel that walks the cells expands a body's positions
+   * to every node of its cells (expand()) and condenses the forces on the hanging nodes back to
+   * the free ones they follow (condense(): the transpose of the interpolation).
    */
   class SoftBodyTemplate
   {
   public:
-    SoftBodyTemplate(unsigned int refinements, unsigned int degree);
+    SoftBodyTemplate(unsigned int refinements, unsigned int degree, unsigned int boundary_refinements = 0);
 
+    /** The free nodes: the state of a body. */
     std::size_t n_nodes() const { return reference_x.size(); }
+    /** The free nodes and, after them, the hanging ones: the nodes cell_nodes refers to. */
+    std::size_t n_expanded_nodes() const { return n_nodes() + n_hanging_nodes(); }
+    std::size_t n_hanging_nodes() const { return hanging_start.size() - 1; }
+    bool        has_hanging_nodes() const { return n_hanging_nodes() > 0; }
     std::size_t n_cells() const { return n_cells_; }
     unsigned int nodes_per_cell() const { return n_shape; }
 
@@ -39,7 +53,19 @@ namespace softpack
     /** Half the length of the two boundary segments next to each boundary node (unit radius). */
     std::vector<double> boundary_tributary_length;
 
-    /** cell_nodes[c * nodes_per_cell() + a]: node of shape function a on cell c. */
+    /**
+     * Hanging node h (node n_nodes() + h of the expanded numbering) is the sum of
+     * hanging_weight[j] × free node hanging_master[j] over j in [hanging_start[h], hanging_start[h + 1]).
+     */
+    std::vector<unsigned int> hanging_start{0}, hanging_master;
+    std::vector<double>       hanging_weight;
+
+    /** Writes the n_expanded_nodes() positions of a body from its n_nodes() free ones. */
+    void expand(const double *x, const double *y, double *x_expanded, double *y_expanded) const;
+    /** Writes the forces on a body's free nodes from those on its expanded nodes (overwrites). */
+    void condense(const double *fx_expanded, const double *fy_expanded, double *fx, double *fy) const;
+
+    /** cell_nodes[c * nodes_per_cell() + a]: node (expanded numbering) of shape function a on cell c. */
     std::vector<unsigned int> cell_nodes;
 
     /** One quadrature rule on every cell: weights and reference gradients of the shape functions. */
