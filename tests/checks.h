@@ -16,6 +16,14 @@ namespace softpack_tests
     std::printf("%-58s %12.6f  expected %10.6f ± %.1e  %s\n", what, value, expected, tol, ok ? "ok" : "FAILED");
   }
 
+  /** value < limit (a ratio to its tolerance, say). */
+  inline void check_below(const char *what, const double value, const double limit)
+  {
+    const bool ok = value < limit;
+    n_failed += !ok;
+    std::printf("%-58s %12.6f  below      %10.6f  %s\n", what, value, limit, ok ? "ok" : "FAILED");
+  }
+
   /** Prints the verdict and returns the exit status. */
   inline int report()
   {

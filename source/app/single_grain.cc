@@ -58,6 +58,19 @@ namespace softpack
     // Two plates leave the body free to translate in x and to rotate: both dofs of the centre
     // node and the y dof of the node on the +x axis are held (both solvers). They hold by the
     // symmetry of disc, mesh and plates about both axes, so they carry no reaction.
+    if (plates || implicit)
+      try
+        {
+          QuasiStaticSolver::symmetry_constraints(grain, 0);
+        }
+      catch (const std::logic_error &)
+        {
+          throw InputError("Soft bodies: Element degree = " + std::to_string(p.soft_bodies.degree) +
+                           " with Refinements = " + std::to_string(p.soft_bodies.refinements) +
+                           " has no node at the disc's centre or on its +x axis, which " +
+                           (plates ? "Walls = two plates" : "Solver = implicit") +
+                           " holds; take an even degree or Refinements >= 1");
+        }
     const std::vector<unsigned int> held = plates ? QuasiStaticSolver::symmetry_constraints(grain, 0)
                                                   : std::vector<unsigned int>{};
 

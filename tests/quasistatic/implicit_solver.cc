@@ -42,14 +42,28 @@ namespace
     return rows.back()[column];
   }
 
-  void write_prm(const std::string &name, const std::string &solver)
+  void write_prm(const std::string &name, const std::string &solver, const unsigned int refinements = 1,
+                 const unsigned int boundary_refinements = 0, const unsigned int load_steps = 10)
   {
     std::ofstream(name + ".prm") << "include " << SOURCE_DIR << "/../../prm/single_grain.prm\n"
                                  << "set Output directory = " << name << "\n"
-                                 << "subsection Soft bodies\n set Refinements = 1\n set Solver = " << solver << "\nend\n"
+                                 << "subsection Soft bodies\n set Refinements = " << refinements
+                                 << "\n set Boundary refinements = " << boundary_refinements
+                                 << "\n set Solver = " << solver << "\nend\n"
                                  << "subsection Single grain\n set Final pressure over E = 0.3\n"
-                                 << " set Number of load steps = 10\nend\n"
+                                 << " set Number of load steps = " << load_steps << "\nend\n"
                                  << "subsection Output\n set Testing = true\nend\n";
+  }
+
+  /** max |φ − φ_fine| over the run's load steps in [p_min, p_max], φ_fine interpolated. */
+  double curve_error(const std::vector<std::array<double, 3>> &run, const std::vector<std::array<double, 3>> &fine,
+                     const double p_min, const double p_max)
+  {
+    double worst = 0;
+    for (const auto &row : run)
+      if (row[0] >= p_min && row[0] <= p_max && row[0] <= fine.back()[0])
+        worst = std::max(worst, std::abs(row[1] - interpolate(fine, row[0], 1)));
+    return worst;
   }
 } // namespace
 
@@ -158,7 +172,54 @@ int main()
       }
     std::printf("explicit vs implicit up to P/E = %.2f: max |dphi| %.1e, max |d(A/A0)| %.1e\n", p_end, worst_phi,
                 worst_area);
-    check("max |phi_explicit - phi_implicit| / (2 dphi/dP 1e-3 P)  (< 1)", std::min(worst_ratio, 1.0) , 0.5, 0.5);
+    // (Until 2026-12-15 this was check(min(ratio, 1), 0.5 ± 0.5), which a ratio ≥ 1 passed too.)
+    softpack_tests::check_below("max |phi_explicit - phi_implicit| / (2 dphi/dP 1e-3 P)", worst_ratio, 1);
+  }
+
+  // 4. Boundary-refined bodies (hanging nodes): the packing default, Q2 with no global and 2
+  // boundary refinements (89 free nodes, 32 on the boundary).
+  {
+    // (a) The condensed tangent Cᵀ K C against central differences, as in 1 (same tolerance).
+    const SoftBodyTemplate graded(0, 2, 2);
+    SoftBodies             body(graded, law, 2500);
+    body.add_body(0, 0, R);
+    QuasiStaticSolver graded_solver(body, k_wall);
+    graded_solver.set_constrained_dofs(QuasiStaticSolver::symmetry_constraints(body, 0));
+    for (const double s : {0.98, 0.98})
+      {
+        for (std::size_t i = 0; i < body.n_nodes(); ++i)
+          body.x[i] *= s, body.y[i] *= s;
+        const double half = (graded_solver.box.x_max == 1 ? R : graded_solver.box.x_max) * s;
+        graded_solver.box = Domain{-half, half, -half, half};
+        graded_solver.solve(QuasiStaticSolver::Settings{});
+      }
+    std::mt19937                           rng(11);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (std::size_t i = 0; i < body.n_nodes(); ++i)
+      body.x[i] += 1e-3 * R * u(rng), body.y[i] += 1e-3 * R * u(rng);
+    graded_solver.assemble_tangent();
+    const double worst = softpack_tests::tangent_difference_error(graded_solver, body, 1e-6 * R, rng);
+    std::printf("boundary-refined (%zu nodes, %zu hanging): tangent against central differences %s 1e-7\n",
+                graded.n_nodes(), graded.n_hanging_nodes(), worst < 1e-7 ? "below" : "ABOVE");
+    softpack_tests::n_failed += !(worst < 1e-7);
+
+    // (b) The curve up to P/E = 0.3 against a finer boundary-refined run (Q2, 2 + 2 refinements,
+    // 721 nodes: within 3e-4 of the chart's 2081-node reference over P/E in (0, 1], and 2e-4 in
+    // [0.1, 0.3]). The chart (doc/validation.md) measured the default's error in [0.1, 0.3] at
+    // 5.6e-3: tolerance 6e-3. And it must be at least 3 times smaller than the uniform 89-node
+    // mesh's (chart: 2.1e-2 there), run here too.
+    write_prm("graded", "implicit", 0, 2);
+    write_prm("uniform", "implicit", 1, 0);
+    write_prm("fine", "implicit", 2, 2, 30);
+    for (const char *name : {"graded", "uniform", "fine"})
+      softpack::run_command(std::string(name) + ".prm");
+    const auto   fine = read_curve("fine/single_grain.csv");
+    const double graded_error  = curve_error(read_curve("graded/single_grain.csv"), fine, 0.1, 0.3);
+    const double uniform_error = curve_error(read_curve("uniform/single_grain.csv"), fine, 0.1, 0.3);
+    std::printf("single grain, max |phi - phi_fine| over P/E in [0.1, 0.3]: boundary-refined %.1e, uniform 89 nodes %.1e\n",
+                graded_error, uniform_error);
+    softpack_tests::check_below("boundary-refined: max |phi - phi_fine| in [0.1, 0.3] / 6e-3", graded_error / 6e-3, 1);
+    softpack_tests::check_below("its error over the uniform 89-node mesh's", graded_error / uniform_error, 1.0 / 3);
   }
   return softpack_tests::report();
 }

@@ -1,0 +1,152 @@
+#!/usr/bin/env python3
+"""Do packings converge with the soft bodies' resolution? (issue 13, item 4)
+
+Jammed states of N = 1000 packings at kappa = 0.4, mu in {0.1, 10}, seeds 1..3, with the soft bodies
+at several discretisations (Soft bodies: Element degree, Refinements, Boundary refinements), all else
+prm/isotropic_compression.prm. Per scene and measure (phi, z, eta, O mean and sd, n, alpha, m, S):
+mean [min, max] over the seeds for each resolution, and whether each mean lies within the seed range
+of the finest resolution present. Also steps, wall time and ms per step. Writes
+bench/results/packing_convergence.csv (one row per run) and .md (the table doc/validation.md shows).
+
+Today's 89-node bodies (q2_r1_b0) under the default protocol are the runs protocol_seed_spread.py
+made as "0.4": where this script has no run of its own for them, it reads those.
+
+Resumable: a run with a summary.json and an analysis.json is not run again; a killed run resumes
+from its checkpoint. Runs RUNS at a time, one thread each.
+Usage: bench/packing_convergence.py [--runs 2] [--seeds 3] [--mus 0.1,10] [--only q2_r0_b2,...] [--report]
+"""
+import argparse, json, os, subprocess, time
+from concurrent.futures import ThreadPoolExecutor
+
+root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ap = argparse.ArgumentParser()
+ap.add_argument("--runs", type=int, default=2)
+ap.add_argument("--seeds", type=int, default=3)
+ap.add_argument("--mus", default="0.1,10")
+ap.add_argument("--kappa", type=float, default=0.4)
+ap.add_argument("--only", default=None, help="comma-separated resolutions to run")
+ap.add_argument("--report", action="store_true", help="run nothing: the table of the runs there are")
+ap.add_argument("--softpack", default=os.path.join(root, "build", "softpack"))
+args = ap.parse_args()
+
+# name: (degree, refinements, boundary refinements); coarsest first, finest last.
+resolutions = {"q2_r1_b0": (2, 1, 0), "q2_r0_b2": (2, 0, 2), "q2_r1_b1": (2, 1, 1), "q2_r1_b2": (2, 1, 2)}
+n = 1000
+scenes = [(args.kappa, float(m)) for m in args.mus.split(",")]
+work = os.path.join(root, "bench", "results", "tmp", "packing_convergence")
+legacy = os.path.join(root, "bench", "results", "tmp", "protocol_seed_spread")
+measures = [("phi", "summary", "phi"), ("z", "summary", "z"), ("eta", "summary", "eta"),
+            ("O_mean", "summary", "mean_sphericity"), ("O_sd", "summary", "std_sphericity"),
+            ("n", "analysis", "mean_cell_order"), ("alpha", "analysis", "gamma_alpha"),
+            ("m", "analysis", "weibull_m"), ("S", "analysis", "coaxiality_S")]
+
+
+def run_dir(res, kappa, mu, seed):
+    return os.path.join(work, f"N{n}_kappa{kappa}_mu{mu}_seed{seed}_{res}")
+
+
+def done(d):
+    return all(os.path.exists(os.path.join(d, f)) for f in ("summary.json", "analysis.json"))
+
+
+def existing_dir(res, kappa, mu, seed):
+    d = run_dir(res, kappa, mu, seed)
+    if not done(d) and res == "q2_r1_b0":
+        old = os.path.join(legacy, f"N{n}_kappa{kappa}_mu{mu}_seed{seed}_0.4")
+        if done(old):
+            return old
+    return d
+
+
+def run(job):
+    res, kappa, mu, seed = job
+    if done(existing_dir(*job)):
+        return job, 0.0
+    d = run_dir(*job)
+    os.makedirs(d, exist_ok=True)
+    degree, refinements, cuts = resolutions[res]
+    prm = d + ".prm"
+    with open(prm, "w") as f:
+        f.write(f"include {root}/prm/isotropic_compression.prm\nset Output directory = {d}\n"
+                f"set Number of threads = 1\nsubsection Particles\n  set Number of particles = {n}\n"
+                f"  set Soft fraction = {kappa}\n  set Seed = {seed}\nend\nsubsection Contact\n"
+                f"  set Friction coefficient = {mu}\nend\nsubsection Soft bodies\n"
+                f"  set Element degree = {degree}\n  set Refinements = {refinements}\n"
+                f"  set Boundary refinements = {cuts}\nend\n"
+                f"subsection Output\n  set Progress interval = 60\nend\n")
+    t0 = time.time()
+    with open(d + ".log", "a") as log:
+        subprocess.run([args.softpack, "run", prm], stdout=log, stderr=subprocess.STDOUT, check=False)
+    return job, time.time() - t0
+
+
+jobs = [(r, k, m, s) for s in range(1, args.seeds + 1) for r in resolutions for (k, m) in scenes
+        if (args.only is None or r in args.only.split(",")) and not args.report]
+with ThreadPoolExecutor(args.runs) as ex:
+    for (r, k, m, s), sec in ex.map(run, jobs):
+        print(f"{r} kappa {k} mu {m} seed {s}: {sec:.0f} s", flush=True)
+
+rows = []
+for r in resolutions:
+    for (k, m) in scenes:
+        for s in range(1, args.seeds + 1):
+            d = existing_dir(r, k, m, s)
+            try:
+                summ = json.load(open(os.path.join(d, "summary.json")))
+                ana = json.load(open(os.path.join(d, "analysis.json")))
+            except (OSError, ValueError):
+                continue
+            src = {"summary": summ, "analysis": ana}
+            row = {"resolution": r, "nodes": summ["soft_nodes_per_body"], "kappa": k, "mu": m, "seed": s,
+                   "jammed": summ["jammed"], "steps": summ["steps"], "wall_seconds": summ["wall_seconds"],
+                   "ms_per_step": 1e3 * summ["wall_seconds"] / summ["steps"]}
+            for name, where, key in measures:
+                row[name] = src[where][key]
+            rows.append(row)
+
+os.makedirs(os.path.join(root, "bench", "results"), exist_ok=True)
+cols = ["resolution", "nodes", "kappa", "mu", "seed", "jammed", "steps", "wall_seconds", "ms_per_step"] + \
+       [x[0] for x in measures]
+with open(os.path.join(root, "bench", "results", "packing_convergence.csv"), "w") as f:
+    f.write(",".join(cols) + "\n")
+    for row in rows:
+        f.write(",".join(str(row[c]) for c in cols) + "\n")
+
+machine = subprocess.run("grep -m1 'model name' /proc/cpuinfo | cut -d: -f2", shell=True,
+                         capture_output=True, text=True).stdout.strip() + f", {os.cpu_count()} cores"
+present = [r for r in resolutions if any(x["resolution"] == r for x in rows)]
+lines = [f"N = {n}, kappa = {args.kappa}; each cell: mean [min, max] over the seeds there are (their number in "
+         f"brackets after the resolution), then whether that mean lies within the seed range of the finest "
+         f"resolution with runs in that scene (yes/**no**). Machine: {machine}, {args.runs} runs at a time, "
+         f"one thread each, beside other work (wall times are indicative).", ""]
+for (k, m) in scenes:
+    group = {r: [x for x in rows if x["resolution"] == r and x["kappa"] == k and x["mu"] == m] for r in present}
+    here = [r for r in present if group[r]]
+    if not here:
+        continue
+    finest = here[-1]
+    lines += [f"mu = {m}:", "",
+              "| measure | " + " | ".join(f"{r} ({group[r][0]['nodes']} nodes, {len(group[r])})" for r in here) + " |",
+              "|---|" + "---|" * len(here)]
+    lo_hi = {}
+    for name in ["steps", "wall_seconds", "ms_per_step"] + [x[0] for x in measures]:
+        v0 = [x[name] for x in group[finest]]
+        lo, hi = min(v0), max(v0)
+        cells = []
+        for r in here:
+            v = [x[name] for x in group[r]]
+            mean = sum(v) / len(v)
+            if name in ("steps", "wall_seconds"):
+                cells.append(f"{mean:.0f} [{min(v):.0f}, {max(v):.0f}]")
+            elif name == "ms_per_step":
+                cells.append(f"{mean:.2f}")
+            else:
+                cell = f"{mean:.4f} [{min(v):.4f}, {max(v):.4f}]"
+                if r != finest:
+                    cell += " yes" if lo <= mean <= hi else " **no**"
+                cells.append(cell)
+        lines.append(f"| {name} | " + " | ".join(cells) + " |")
+    lines.append("")
+with open(os.path.join(root, "bench", "results", "packing_convergence.md"), "w") as f:
+    f.write("\n".join(lines) + "\n")
+print("\n".join(lines))
