@@ -6,6 +6,31 @@
 
 namespace softpack
 {
+  const char *composition_name(const CellComposition c)
+  {
+    switch (c)
+      {
+        case CellComposition::hard:
+          return "hard";
+        case CellComposition::mixed:
+          return "mixed";
+        case CellComposition::soft:
+          return "soft";
+      }
+    return "?";
+  }
+
+  std::map<unsigned int, CoaxialityGroup> pool_orders(const std::map<unsigned int, CoaxialityGroup> &by_order,
+                                                      const unsigned int                             tail)
+  {
+    std::map<unsigned int, CoaxialityGroup> pooled;
+    for (unsigned int n = 3; n <= tail; ++n)
+      pooled[n] = {};
+    for (const auto &[n, g] : by_order)
+      pooled[std::max(3u, std::min(n, tail))].add(g);
+    return pooled;
+  }
+
   double major_direction(const std::array<double, 3> &t)
   {
     double theta = 0.5 * std::atan2(2 * t[2], t[0] - t[1]);
@@ -92,8 +117,17 @@ namespace softpack
         const auto pj    = principal_values(j);
         cell.theta_c     = major_direction(j);
         cell.shape_anisotropy = pj[0] + pj[1] > 0 ? (pj[0] - pj[1]) / (pj[0] + pj[1]) : 0;
+        cell.cos_2delta       = std::cos(2 * (cell.theta_c - cell.theta_sigma));
+        const auto &corners   = cn.faces[cn.cells[c].face].particles;
+        for (const auto g : corners)
+          cell.n_soft_corners += net.bodies[g].soft;
+        cell.composition = cell.n_soft_corners == 0              ? CellComposition::hard :
+                           cell.n_soft_corners == corners.size() ? CellComposition::soft :
+                                                                   CellComposition::mixed;
         h_sum += cell.h;
-        coaxial_sum += std::cos(2 * (cell.theta_c - cell.theta_sigma));
+        coaxial_sum += cell.cos_2delta;
+        s.coaxiality_by_order[cn.cells[c].order].add(cell.cos_2delta);
+        s.coaxiality_by_composition[unsigned(cell.composition)].add(cell.cos_2delta);
       }
     const std::size_t n_cells = s.cells.size();
     s.mean_h     = n_cells ? h_sum / n_cells : 0;

@@ -72,6 +72,30 @@ namespace softpack
         }
       return s + "}";
     }
+
+    std::string json_number(const double x)
+    {
+      if (!std::isfinite(x))
+        return "null";
+      char b[32];
+      std::snprintf(b, sizeof b, "%.10g", x);
+      return b;
+    }
+
+    // {"key": S, ...} and {"key": n_cells, ...} of a split of the co-axiality (SPEC §8, §9);
+    // an empty group has S null and count 0.
+    std::pair<std::string, std::string>
+    json_coaxiality_split(const std::vector<std::pair<std::string, CoaxialityGroup>> &groups)
+    {
+      std::string s = "{", n = "{";
+      for (const auto &[key, g] : groups)
+        {
+          const std::string sep = s.size() > 1 ? ", " : "";
+          s += sep + "\"" + key + "\": " + json_number(g.S());
+          n += sep + "\"" + key + "\": " + std::to_string(g.n_cells);
+        }
+      return {s + "}", n + "}"};
+    }
   } // namespace
 
   int analyse_command(const std::vector<std::string> &args)
@@ -204,6 +228,22 @@ namespace softpack
     json.add("weibull_v", weibull.v);
     json.add_raw("weibull_v_ci", json_interval(weibull.v_low, weibull.v_high));
     json.add("coaxiality_S", st.coaxiality);
+    {
+      // By order, orders >= 6 pooled as "6+" (keys 3, 4, 5, 6+ always present), and by the
+      // corner particles' kind; S of a split is the mean over its cells only (SPEC §9), so
+      // Σ counts = n_cells and Σ counts·S / n_cells = coaxiality_S.
+      const unsigned int tail = 6;
+      std::vector<std::pair<std::string, CoaxialityGroup>> by_order, by_composition;
+      for (const auto &[n, g] : pool_orders(st.coaxiality_by_order, tail))
+        by_order.emplace_back(std::to_string(n) + (n == tail ? "+" : ""), g);
+      for (const auto c : {CellComposition::hard, CellComposition::mixed, CellComposition::soft})
+        by_composition.emplace_back(composition_name(c), st.coaxiality_by_composition[unsigned(c)]);
+      const auto o = json_coaxiality_split(by_order), k = json_coaxiality_split(by_composition);
+      json.add_raw("coaxiality_S_by_order", o.first);
+      json.add_raw("coaxiality_S_by_order_counts", o.second);
+      json.add_raw("coaxiality_S_by_composition", k.first);
+      json.add_raw("coaxiality_S_by_composition_counts", k.second);
+    }
     json.add_raw("cell_order_distribution", json_distribution(cod));
     json.add_raw("max_entropy_distribution", json_distribution(me.p));
     json.add("max_entropy_lambda2", me.lambda2);
@@ -226,14 +266,14 @@ namespace softpack
     {
       std::ofstream f(out_dir + "/cells.csv");
       f << std::setprecision(10)
-        << "cell,order,area,x,y,sigma_xx,sigma_yy,sigma_xy,h,h_hat,theta_c,theta_sigma\n";
+        << "cell,order,area,x,y,sigma_xx,sigma_yy,sigma_xy,h,h_hat,theta_c,theta_sigma,n_soft_corners\n";
       for (std::size_t c = 0; c < n_cells; ++c)
         {
           const auto &g = cn.cells[c];
           const auto &s = st.cells[c];
           f << c << ',' << g.order << ',' << g.area << ',' << g.centroid[0] << ',' << g.centroid[1] << ','
             << s.stress[0] << ',' << s.stress[1] << ',' << s.stress[2] << ',' << s.h << ',' << s.h_hat << ','
-            << s.theta_c << ',' << s.theta_sigma << '\n';
+            << s.theta_c << ',' << s.theta_sigma << ',' << s.n_soft_corners << '\n';
         }
       std::ofstream q(out_dir + "/quadrons.csv");
       q << std::setprecision(10) << "particle,cell,area,u,Rx,Ry,rx,ry\n";

@@ -10,7 +10,10 @@
 
 #include <boost/math/distributions/gamma.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <cstdio>
 #include <random>
 #include <string>
@@ -219,6 +222,125 @@ int main()
     check("  sigma_E xx", st.particle_stress[4][0], 1.140724, 1e-6);
     check("  sigma_E yy", st.particle_stress[4][1], 0.865655, 1e-6);
     check("  sigma_E xy", st.particle_stress[4][2], 0.086379, 1e-6);
+  }
+
+  // Co-axiality split by order and composition (SPEC §8, §9) on six separate rings and patches
+  // whose every cell has cos 2(θ^c − θ^σ) = ±1 by construction: all bonds carry their force along
+  // the line of centres, and each component is mirror-symmetric about a vertical line through its
+  // middle (the rectangles about both axes), so every σ_c is diagonal (the σ_xy of mirror-image
+  // particles cancel, with equal quadron weights) and so is every polygon's second moment: θ^σ and
+  // θ^c are 0 or π/2, read off by comparing the diagonal entries, and every particle of a component
+  // has σ_xx > σ_yy (the products ℓ_x n_x F against ℓ_y n_y F, worked below), so θ^σ = 0
+  // whatever the quadron weights. θ^c = 0 where the polygon of contact points is wider than tall.
+  //   T1, T2  triangles of bodies (0,0), (4,0), (2,1), unit forces: base particle xx 2 + 2/√5,
+  //           yy 0.5/√5; apex xx 4/√5, yy 1/√5; polygon (2,0), (3,.5), (1,.5) flat: +1 each.
+  //   R1      3 × 3 bodies at (2i, 3j), x-bonds 4, y-bonds 1: xx = 4 m_x ≥ 4 > yy = 1.5 m_y ≤ 3
+  //           (m_x, m_y the bonds per direction, 1 or 2); rhombus cells 2 wide, 3 tall, so θ^c = π/2:
+  //           −1 each, 4 cells.
+  //   R2      2 × 2 bodies at (3i, 2j), x-bonds 4, y-bonds 1: xx 6 > yy 1; rhombus 3 wide, 2 tall: +1.
+  //   P       pentagon (0,0), (4,0), (4,2), (2,3), (0,2); bond forces 3 (bottom), 0.5 (sides),
+  //           1 (roof): xx/yy = 6/0.5 at the bottom, 0.894/0.724 at (0,2), 1.789/0.447 at the apex;
+  //           polygon (2,0), (4,1), (3,2.5), (1,2.5), (0,1): J_xx 5.08 > J_yy 2.31: +1.
+  //   H       hexagon (±3,0), (±1,±1.5), unit forces: xx/yy = 1.8/0.45 and 1.6/0.9; polygon
+  //           ±2 wide, ±1.5 tall, J_xx 10 > J_yy 4.22: +1.
+  // Soft bodies: all of T2 and R2, R1's centre, P's apex. So by order: n = 3: 2 cells, S = 1;
+  // n = 4: 5 cells, (−4 + 1)/5 = −0.6; n = 5: 1, S = 1; n ≥ 6: 1, S = 1. By composition: hard
+  // (T1, H) 2 cells, S = 1; mixed (R1's 4, P) 5 cells, (−4 + 1)/5 = −0.6; soft (T2, R2) 2 cells,
+  // S = 1. In all 9 cells, S = (2 − 4 + 1 + 1 + 1)/9 = 1/9. S is a plain mean over cells, so a
+  // split that partitions the cells must give S = Σ n_k S_k / Σ n_k exactly (round-off only).
+  {
+    ContactNetwork net;
+    PeriodicBox    box;
+    net.domain = {-10, 130, -10, 10};
+    auto body = [&](double x, double y, bool soft) {
+      net.bodies.push_back({x, y, M_PI, 1, soft});
+      return int(net.bodies.size()) - 1;
+    };
+    auto bond = [&](int i, int j, double force) {
+      const Vector2 a{{net.bodies[i].x, net.bodies[i].y}}, b{{net.bodies[j].x, net.bodies[j].y}};
+      add_contact(net, box, i, j, 0.5 * (a + b), force);
+    };
+    auto ring = [&](const std::vector<Vector2> &x, double dx, const std::vector<bool> &soft,
+                    const std::vector<double> &force) {
+      std::vector<int> id;
+      for (std::size_t k = 0; k < x.size(); ++k)
+        id.push_back(body(x[k][0] + dx, x[k][1], soft[k]));
+      for (std::size_t k = 0; k < x.size(); ++k)
+        bond(id[k], id[(k + 1) % x.size()], force[k]);
+    };
+    auto patch = [&](int nx, int ny, double ax, double ay, double dx, const std::vector<int> &soft) {
+      const int first = net.bodies.size();
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i)
+          body(dx + ax * i, ay * j, std::find(soft.begin(), soft.end(), j * nx + i) != soft.end());
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i)
+          {
+            if (i + 1 < nx)
+              bond(first + j * nx + i, first + j * nx + i + 1, 4);
+            if (j + 1 < ny)
+              bond(first + j * nx + i, first + (j + 1) * nx + i, 1);
+          }
+    };
+    const std::vector<Vector2> triangle{p(0, 0), p(4, 0), p(2, 1)};
+    ring(triangle, 0, {false, false, false}, {1, 1, 1});
+    ring(triangle, 10, {true, true, true}, {1, 1, 1});
+    patch(3, 3, 2, 3, 20, {4});
+    patch(2, 2, 3, 2, 40, {0, 1, 2, 3});
+    ring({p(0, 0), p(4, 0), p(4, 2), p(2, 3), p(0, 2)}, 60, {false, false, false, true, false}, {3, 0.5, 1, 1, 0.5});
+    ring({p(-3, 0), p(-1, -1.5), p(1, -1.5), p(3, 0), p(1, 1.5), p(-1, 1.5)}, 80, std::vector<bool>(6, false),
+         std::vector<double>(6, 1));
+    const auto cn = build_cell_network(net);
+    const auto qs = compute_quadrons(cn);
+    const auto st = compute_cell_stresses(net, cn, qs);
+    std::printf("# co-axiality by order and composition (six components, cos 2(theta_c - theta_sigma) = +-1)\n");
+    check("  cells", cn.cells.size(), 9);
+    double worst = 0;
+    for (const auto &c : st.cells)
+      worst = std::max(worst, 1 - std::abs(c.cos_2delta));
+    check("  max (1 - |cos 2 delta|) over cells", worst, 0);
+    check("  S", st.coaxiality, 1.0 / 9);
+    const std::map<unsigned, std::pair<std::size_t, double>> by_order{{3, {2, 1}}, {4, {5, -0.6}}, {5, {1, 1}},
+                                                                      {6, {1, 1}}};
+    std::size_t n_sum = 0;
+    double      weighted = 0;
+    for (const auto &[n, g] : st.coaxiality_by_order)
+      {
+        const auto e = by_order.count(n) ? by_order.at(n) : std::pair<std::size_t, double>{0, NAN};
+        check("  n = " + std::to_string(n) + ": cells", g.n_cells, e.first);
+        check("  n = " + std::to_string(n) + ": S", g.S(), e.second);
+        n_sum += g.n_cells;
+        weighted += g.n_cells * g.S();
+      }
+    check("  orders present", st.coaxiality_by_order.size(), 4);
+    check("  by order: sum of counts - cells", double(n_sum) - cn.cells.size(), 0);
+    check("  by order: sum n_k S_k / sum n_k - S", weighted / n_sum - st.coaxiality, 0, 1e-12);
+    const std::array<std::pair<std::size_t, double>, 3> by_comp{{{2, 1}, {5, -0.6}, {2, 1}}};
+    n_sum = 0, weighted = 0;
+    for (const auto c : {CellComposition::hard, CellComposition::mixed, CellComposition::soft})
+      {
+        const auto &g = st.coaxiality_by_composition[unsigned(c)];
+        check(std::string("  ") + composition_name(c) + ": cells", g.n_cells, by_comp[unsigned(c)].first);
+        check(std::string("  ") + composition_name(c) + ": S", g.S(), by_comp[unsigned(c)].second);
+        n_sum += g.n_cells;
+        weighted += g.n_cells * g.S();
+      }
+    check("  by composition: sum of counts - cells", double(n_sum) - cn.cells.size(), 0);
+    check("  by composition: sum n_k S_k / sum n_k - S", weighted / n_sum - st.coaxiality, 0, 1e-12);
+    unsigned soft_corners = 0;
+    for (const auto &c : st.cells)
+      soft_corners += c.n_soft_corners;
+    check("  soft corners (T2 3, R1 4 x 1, R2 4, P 1)", soft_corners, 12);
+    // The tail pooled from n = 4 (analysis.json pools from 6): n = 3 alone, n >= 4: 7 cells,
+    // (−4 + 1 + 1 + 1)/7; from 8: keys 3 ... 8, the empty ones with no cell and S NaN.
+    const auto tail4 = pool_orders(st.coaxiality_by_order, 4);
+    check("  pooled from 4: groups", tail4.size(), 2);
+    check("  pooled from 4: n >= 4 cells", tail4.at(4).n_cells, 7);
+    check("  pooled from 4: n >= 4 S", tail4.at(4).S(), -1.0 / 7);
+    const auto tail8 = pool_orders(st.coaxiality_by_order, 8);
+    check("  pooled from 8: groups (3 ... 8)", tail8.size(), 6);
+    check("  pooled from 8: n = 7 cells", tail8.at(7).n_cells, 0);
+    check("  pooled from 8: n = 7 S is NaN", std::isnan(tail8.at(7).S()), 1);
   }
 
   // Max entropy: the solved λ₂ must reproduce n̄ and normalise; n̄ = (3 + C)/2 is uniform (λ₂ = 0).

@@ -8,11 +8,13 @@
 #include <softpack/io/network_csv.h>
 #include <softpack/io/snapshot.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -58,6 +60,44 @@ namespace
     if (!std::regex_search(text, m, std::regex("\"" + key + "\": ([-+0-9.eE]+|null)")))
       return -999;
     return m[1] == "null" ? NAN : std::stod(m[1]);
+  }
+
+  /** A flat JSON object of numbers inside @p file, {"key": value, ...}: key → value (NaN for null). */
+  std::map<std::string, double> json_object(const std::string &file, const std::string &key)
+  {
+    std::map<std::string, double> out;
+    std::smatch                   m;
+    const std::string             text = contents(file);
+    if (!std::regex_search(text, m, std::regex("\"" + key + "\": \\{([^}]*)\\}")))
+      return out;
+    const std::string body = m[1];
+    const std::regex  item("\"([^\"]+)\": ([-+0-9.eE]+|null)");
+    for (auto it = std::sregex_iterator(body.begin(), body.end(), item); it != std::sregex_iterator(); ++it)
+      out[(*it)[1]] = (*it)[2] == "null" ? NAN : std::stod((*it)[2]);
+    return out;
+  }
+
+  /** The co-axiality splits of an analysis.json: keys, counts adding up to n_cells, and the
+   * count-weighted mean of the groups' S equal to coaxiality_S (S is a plain mean over cells;
+   * the JSON's 10 digits make 1e-8 the tolerance). */
+  void check_coaxiality_split(const std::string &file, const std::string &split, const std::string &keys)
+  {
+    const auto   s = json_object(file, "coaxiality_S_" + split), n = json_object(file, "coaxiality_S_" + split + "_counts");
+    std::string  got;
+    double       cells = 0, weighted = 0;
+    for (const auto &[k, count] : n)
+      {
+        got += (got.empty() ? "" : " ") + k;
+        cells += count;
+        if (count > 0)
+          weighted += count * s.at(k);
+      }
+    const bool same_keys = got == keys && s.size() == n.size();
+    n_failed += !same_keys;
+    std::printf("  %s: keys %s  %s\n", split.c_str(), got.c_str(), same_keys ? "ok" : ("FAILED (expected " + keys + ")").c_str());
+    check("  " + split + ": sum of counts - n_cells", cells - json_value(file, "n_cells"), 0, 0);
+    check("  " + split + ": |count-weighted S - coaxiality_S| < 1e-8",
+          std::abs(weighted / cells - json_value(file, "coaxiality_S")) < 1e-8, 1, 1);
   }
 
   void bad_input(const std::string &what, const std::string &args)
@@ -176,6 +216,55 @@ int main()
   for (const char *f : {"analysis.json", "cells.csv", "quadrons.csv"})
     check(std::string("identical ") + f + " from snapshot and CSV",
           contents(std::string("from_snapshot/") + f) == contents(std::string("from_csv/") + f), 1, 1);
+
+  // The co-axiality split in analysis.json (SPEC §8): by order (3, 4, 5, 6+) and composition.
+  // Hard discs only: every cell is "hard", S_hard = S. The same network with every third
+  // particle marked soft (only the flag: the analysis uses nothing else of it) gives the same
+  // cells and S, now split over hard, mixed and soft.
+  std::printf("# co-axiality split in analysis.json\n");
+  check_coaxiality_split("from_snapshot/analysis.json", "by_order", "3 4 5 6+");
+  check_coaxiality_split("from_snapshot/analysis.json", "by_composition", "hard mixed soft");
+  {
+    const auto n = json_object("from_snapshot/analysis.json", "coaxiality_S_by_composition_counts");
+    const auto s = json_object("from_snapshot/analysis.json", "coaxiality_S_by_composition");
+    check("  hard discs: hard cells - n_cells", n.at("hard") - json_value("from_snapshot/analysis.json", "n_cells"), 0, 0);
+    check("  hard discs: S_hard - S", s.at("hard") - json_value("from_snapshot/analysis.json", "coaxiality_S"), 0, 0);
+    check("  hard discs: mixed and soft S are null", std::isnan(s.at("mixed")) && std::isnan(s.at("soft")), 1, 1);
+  }
+  {
+    std::ifstream in("csv/particles.csv");
+    std::ofstream out("soft_particles.csv");
+    std::string   line;
+    std::getline(in, line);
+    out << line << '\n';
+    const auto soft_column = std::count(line.begin(), line.begin() + line.find("soft"), ',');
+    for (int k = 0; std::getline(in, line); ++k)
+      {
+        std::vector<std::string> cells;
+        std::stringstream        ls(line);
+        for (std::string c; std::getline(ls, c, ',');)
+          cells.push_back(c);
+        if (k % 3 == 0)
+          cells[soft_column] = "1";
+        for (std::size_t c = 0; c < cells.size(); ++c)
+          out << (c ? "," : "") << cells[c];
+        out << '\n';
+      }
+  }
+  std::string t3;
+  check("exit status with every third particle soft",
+        run_softpack(std::string("analyse --particles soft_particles.csv --contacts csv/contacts.csv --box ") + box +
+                       " --no-figures -o soft_flags",
+                     t3),
+        0, 0);
+  check("  same n_cells", json_value("soft_flags/analysis.json", "n_cells") - json_value("from_csv/analysis.json", "n_cells"), 0, 0);
+  check("  same coaxiality_S",
+        json_value("soft_flags/analysis.json", "coaxiality_S") - json_value("from_csv/analysis.json", "coaxiality_S"), 0, 0);
+  check_coaxiality_split("soft_flags/analysis.json", "by_composition", "hard mixed soft");
+  {
+    const auto n = json_object("soft_flags/analysis.json", "coaxiality_S_by_composition_counts");
+    check("  hard, mixed and soft cells all present", n.at("hard") > 0 && n.at("mixed") > 0 && n.at("soft") > 0, 1, 1);
+  }
 
   // A triangular lattice on a torus, as another code would write it: positions and contact
   // points wrapped into a box with origin (−3, 5). Every face is a cell (2N), z = 6, n = 3,
