@@ -4,7 +4,9 @@
 Usage: /usr/bin/python3 scripts/plot_analysis.py DIR [DIR2 ...]
 Writes DIR/cell_order_distribution.png (COD with the max-entropy line), DIR/quadron_pdf.png
 (PDF of u = A_q/mean A_q with its Gamma fit), DIR/h_hat_pdf.png (PDF of h-hat with its Weibull
-fit) and DIR/orientation_joint_pdf.png (P(theta_c, theta_sigma)/(P(theta_c) P(theta_sigma))).
+fit) and DIR/orientation_joint_pdf.png (P(theta_c, theta_sigma)/(P(theta_c) P(theta_sigma)),
+titled with S and, where analysis.json has them, S by cell order and by corner composition
+with the number of cells in each).
 """
 import json
 import math
@@ -76,7 +78,18 @@ def plot(directory):
     fig.colorbar(im, ax=ax)
     ax.set_xlabel("θ^c (degrees)")
     ax.set_ylabel("θ^σ (degrees)")
-    ax.set_title(f"S = {a['coaxiality_S']:.3f}")
+    title = f"S = {a['coaxiality_S']:.3f}"
+
+    def split(key):  # "3: 0.12 (410)" per group; an empty group shows "-"
+        s, n = a.get(f"coaxiality_S_{key}"), a.get(f"coaxiality_S_{key}_counts")
+        if not s or not n:
+            return None
+        return ", ".join(f"{g}: {'-' if s[g] is None else format(s[g], '.2f')} ({n[g]})" for g in s)
+
+    by_order, by_comp = split("by_order"), split("by_composition")
+    if by_order:  # analysis.json of softpack since the co-axiality split (SPEC §8)
+        title += f"\nby order n: {by_order}\nby corners: {by_comp}"
+    ax.set_title(title, fontsize=10 if not by_order else 6)
     fig.tight_layout()
     fig.savefig(f"{directory}/orientation_joint_pdf.png", dpi=150)
     plt.close("all")

@@ -34,8 +34,19 @@ Markers are per mu; in the all-run scatters the colour is kappa.
   fig16  m(kappa), v(kappa), error bars: 95 % CI                                sweep.csv
   fig17  normalised joint PDF P(theta_c, theta_sigma)/(P(theta_c)P(theta_sigma)), cells pooled
          over mu per kappa and over all runs (12 x 12 bins, fewer for small samples)  cells.csv
-  fig18  S(kappa) per mu, error bars: standard error of cos 2(theta_c - theta_sigma)
-         over the run's cells (the paper shows none), dashed least-squares lines  cells.csv
+  fig18  (a) S(kappa) per mu, error bars: standard error of cos 2(theta_c - theta_sigma)
+         over the run's cells (the paper shows none), dashed least-squares lines; (b) S over the
+         cells of order n = 3, 4, 5, 6+ and (c) over the cells whose corner particles are all hard,
+         mixed, all soft (colour per group, marker per mu); (d) cells per run and how exactly the
+         groups recombine to S; (e), (f) the fraction of the cells in each group  cells.csv
+         (composition needs its n_soft_corners column, or a run without soft bodies)
+
+Seeds: where a (kappa, mu) has several runs (the sweep sweeps Particles/Seed, column `seed` of
+sweep.csv), every point is the mean over them and its error bar the standard error over them
+(instead of the per-run error bar named above), every fitted slope, intercept and R2 is fitted
+per seed and given as the mean and standard error over seeds (`slope_se`, ... in trends.json;
+`per_seed` holds the fits), PDFs and joint PDFs pool the seeds' cells and quadrons, P(n) is the
+mean over seeds, and fig07 draws the first seed. One seed per point: as before, *_se null.
 
 Needs Debian's python3 (numpy, matplotlib; h5py for fig07 from final.h5).
 """
@@ -88,6 +99,13 @@ def read_csv_columns(path, names):
     return {n: np.array([float(r[k]) for r in rows]) for n, k in zip(names, idx)}
 
 
+def csv_header(path):
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        return f.readline().strip().split(",")
+
+
 def prm_entries(path, seen=None):
     """The value of Sweep/Entries in a prm file, following `include` lines (last one wins)."""
     seen = seen or set()
@@ -128,9 +146,10 @@ def expected_grid(study_dir):
             grid[key.strip()] = [float(v) for v in vals.split(",") if v.strip()]
         kap = grid.get("Particles/Soft fraction")
         mu = grid.get("Contact/Friction coefficient")
+        seeds = grid.get("Particles/Seed")
         if kap or mu:
-            return kap or [], mu or [], name
-    return PAPER_KAPPA, PAPER_MU, None
+            return kap or [], mu or [], name, seeds
+    return PAPER_KAPPA, PAPER_MU, None, None
 
 
 def load_study(study_dir):
@@ -152,13 +171,90 @@ def load_study(study_dir):
                     failed.append(f"{row['run']} (finished but not jammed: drawn anyway)")
                 aj = os.path.join(r["dir"], "analysis.json")
                 r["analysis"] = json.load(open(aj)) if os.path.exists(aj) else None
+                seed = r.get("seed")  # a column of its own where the sweep sweeps Particles/Seed
+                r["seed"] = seed if isinstance(seed, float) and math.isfinite(seed) else None
                 runs.append(r)
     return runs, failed
+
+
+def standard_error(values):
+    """Standard error of the mean of the finite values (NaN for fewer than two)."""
+    v = np.asarray([x for x in values if isinstance(x, (int, float)) and not isinstance(x, bool)], float)
+    v = v[np.isfinite(v)]
+    return float(v.std(ddof=1) / math.sqrt(len(v))) if len(v) > 1 else math.nan
+
+
+def pool_seeds(runs):
+    """One point per (kappa, mu): every number the mean over its runs (its seeds), with
+    point["se"][key] the standard error over them (NaN for one run), point["seeds"] the runs,
+    point["n_seeds"] their number. A point of one run is that run (se all NaN)."""
+    groups = {}
+    for r in runs:
+        groups.setdefault((r["kappa"], r["mu"]), []).append(r)
+    points = []
+    for (kappa, mu), rs in sorted(groups.items()):
+        rs = sorted(rs, key=lambda r: (r["seed"] is None, r["seed"] or 0, r["run"]))
+        p = dict(rs[0])
+        p["seeds"], p["n_seeds"], p["se"] = rs, len(rs), {}
+        if len(rs) > 1:
+            p["run"] = f"soft_fraction={kappa:g}/friction_coefficient={mu:g}"
+        keys = [k for k in rs[0] if k not in ("seeds", "n_seeds", "se", "kappa", "mu", "seed")]
+        for key in keys:
+            vals = [r.get(key) for r in rs]
+            if all(isinstance(v, bool) for v in vals):
+                p[key] = all(vals)
+            elif all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in vals):
+                v = np.asarray(vals, float)
+                p[key] = float(np.nanmean(v)) if np.isfinite(v).any() else math.nan
+                p["se"][key] = standard_error(vals)
+        points.append(p)
+    return points
 
 
 # ----------------------------------------------------------------------------------------------
 # small statistics
 # ----------------------------------------------------------------------------------------------
+def seed_linear_fit(x, y, seeds):
+    """A least-squares line through (x, y), fitted per seed where the points come from several
+    seeds: slope, intercept and R2 are then the mean over the seeds' fits, with _se their standard
+    error over seeds (None for one seed), per_seed the fits themselves; n_points is the fewest
+    points a seed's fit had. With one seed (or none swept) it is linear_fit plus n_seeds = 1."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    keys = [None if s is None else float(s) for s in seeds]
+    distinct = sorted({k for k in keys if k is not None})
+    if len(distinct) <= 1:
+        f = linear_fit(x, y)
+        if f:
+            f.update({"slope_se": None, "intercept_se": None, "R2_se": None, "n_seeds": 1})
+        return f
+    per_seed = {}
+    for sd in distinct:
+        m = np.array([k == sd for k in keys])
+        f = linear_fit(x[m], y[m])
+        if f:
+            per_seed[f"{sd:g}"] = f
+    if not per_seed:
+        return None
+    out = {}
+    for key in ("slope", "intercept", "R2"):
+        v = np.array([f[key] for f in per_seed.values()], float)
+        out[key] = float(np.nanmean(v)) if np.isfinite(v).any() else math.nan
+        se = standard_error(v)
+        out[key + "_se"] = se if math.isfinite(se) else None
+    out["n_points"] = min(f["n_points"] for f in per_seed.values())
+    out["n_seeds"] = len(per_seed)
+    out["per_seed"] = per_seed
+    return out
+
+
+def fit_label(f, digits=3):
+    """'slope ± se' for a legend or title."""
+    def pm(key):
+        v, e = f[key], f.get(key + "_se")
+        return f"{v:.{digits}f}" + (f" ± {e:.{digits}f}" if e is not None and math.isfinite(e) else "")
+    return pm("slope"), pm("intercept"), pm("R2")
+
+
 def linear_fit(x, y):
     x, y = np.asarray(x, float), np.asarray(y, float)
     ok = np.isfinite(x) & np.isfinite(y)
@@ -228,13 +324,23 @@ def joint_orientation_pdf(tc, ts, n_bins=12):
 class Study:
     def __init__(self, study_dir, out):
         self.dir, self.out = study_dir, out
-        self.runs, self.failed = load_study(study_dir)
-        kap, mu, self.prm = expected_grid(study_dir)
+        # all_runs: every finished run; runs: one point per (kappa, mu), its seeds pooled
+        self.all_runs, self.failed = load_study(study_dir)
+        self.runs = pool_seeds(self.all_runs)
+        self.seeded = any(p["n_seeds"] > 1 for p in self.runs)
+        kap, mu, self.prm, seeds = expected_grid(study_dir)
         self.expected_kappa = sorted(set(kap) | {r["kappa"] for r in self.runs})
         self.expected_mu = sorted(set(mu) | {r["mu"] for r in self.runs})
-        have = {(r["kappa"], r["mu"]) for r in self.runs}
-        self.missing = [f"soft_fraction={k:g}/friction_coefficient={m:g}"
-                        for k in self.expected_kappa for m in self.expected_mu if (k, m) not in have]
+        if seeds:
+            have = {(r["kappa"], r["mu"], r["seed"]) for r in self.all_runs}
+            self.missing = [f"soft_fraction={k:g}/friction_coefficient={m:g}/seed={sd:g}"
+                            for k in self.expected_kappa for m in self.expected_mu for sd in seeds
+                            if (k, m, sd) not in have]
+        else:
+            have = {(r["kappa"], r["mu"]) for r in self.runs}
+            self.missing = [f"soft_fraction={k:g}/friction_coefficient={m:g}"
+                            for k in self.expected_kappa for m in self.expected_mu if (k, m) not in have]
+        self.n_seeds = sorted({p["n_seeds"] for p in self.runs})
         self.mus = sorted({r["mu"] for r in self.runs})
         self.kappas = sorted({r["kappa"] for r in self.runs})
         ns = sorted({int(r["n_particles"]) for r in self.runs})
@@ -262,7 +368,28 @@ class Study:
         v = r.get(key, math.nan)
         return float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else math.nan
 
+    @staticmethod
+    def seed_se(p, key):
+        """Standard error over a point's seeds (NaN for one seed)."""
+        return p.get("se", {}).get(key, math.nan)
+
+    def fit_points(self, points, xkey, ykey):
+        """x, y, seed of every run behind the points, for seed_linear_fit."""
+        x, y, sd = [], [], []
+        for p in points:
+            for r in p.get("seeds", [p]):
+                x.append(xkey(r) if callable(xkey) else self.value(r, xkey))
+                y.append(ykey(r) if callable(ykey) else self.value(r, ykey))
+                sd.append(r.get("seed"))
+        return x, y, sd
+
+    def seed_text(self):
+        return ("seeds per (κ, μ): " + ", ".join(map(str, self.n_seeds)) +
+                "; points and error bars: mean ± standard error over seeds") if self.seeded else ""
+
     def save(self, fig, name, title):
+        if self.seeded:
+            title += "\n" + self.seed_text()
         fig.suptitle(f"{title}  ({self.N_text})", fontsize=10)
         fig.tight_layout()
         for ext in ("png", "pdf"):
@@ -279,12 +406,15 @@ class Study:
                 continue
             st = self.mu_style(mu)
             yerr = None
-            if err is not None:
+            if any(r["n_seeds"] > 1 for r in rs):  # several seeds: the standard error over them
+                e = np.array([self.seed_se(r, key) for r in rs])
+                yerr = np.vstack([e, e])
+            elif err is not None:
                 yerr = err(rs)
             ax.errorbar(k[ok], y[ok], yerr=None if yerr is None else yerr[:, ok], ls="none" if fit else "-",
                         lw=1, capsize=3, mfc="none" if fit else st["color"], **st)
             if fit:
-                f = linear_fit(k, y)
+                f = seed_linear_fit(*self.fit_points(rs, "kappa", key))
                 if f:
                     xs = np.array([min(k), max(k)])
                     ax.plot(xs, f["slope"] * xs + f["intercept"], "--", color=st["color"], lw=1)
@@ -328,10 +458,23 @@ class Study:
     def fig04(self):
         fig, axs = plt.subplots(1, 2, figsize=(8, 3.4))
         ref = {r["kappa"]: r for r in self.runs if r["mu"] == 10.0}
+        ref_seed = {(r["kappa"], r["seed"]): r for r in self.all_runs if r["mu"] == 10.0}
         handles = self.scatter_all(axs[0], "z", "phi")
-        delta = {r["run"]: (r["z"] - ref[r["kappa"]]["z"], r["phi"] - ref[r["kappa"]]["phi"])
-                 for r in self.runs if r["kappa"] in ref}
-        self.scatter_all(axs[1], None, None, points=delta)
+
+        def run_delta(r):  # against the mu = 10 run of the same kappa and seed, else that kappa's mean
+            q = ref_seed.get((r["kappa"], r["seed"]), ref[r["kappa"]])
+            return r["z"] - q["z"], r["phi"] - q["phi"]
+
+        delta, delta_se, triples = {}, {}, []
+        for p in self.runs:
+            if p["kappa"] not in ref:
+                continue
+            dd = np.array([run_delta(r) for r in p["seeds"]])
+            delta[p["run"]] = tuple(dd.mean(0))
+            delta_se[p["run"]] = (standard_error(dd[:, 0]), standard_error(dd[:, 1]))
+            if p["mu"] != 10.0:
+                triples += [(*run_delta(r), r["seed"]) for r in p["seeds"]]
+        self.scatter_all(axs[1], None, None, points=delta, errors=delta_se)
         d = np.array([delta[r["run"]] for r in self.runs if r["run"] in delta and r["mu"] != 10.0]).reshape(-1, 2)
         axs[0].set_xlabel("z̄")
         axs[0].set_ylabel("φ")
@@ -342,7 +485,7 @@ class Study:
         axs[1].set_title("(b) at the same κ", loc="left", fontsize=9)
         if not ref:
             axs[1].text(0.5, 0.5, "no μ = 10 run yet", transform=axs[1].transAxes, ha="center")
-        f = linear_fit(d[:, 0], d[:, 1]) if len(d) else None
+        f = seed_linear_fit(*zip(*triples)) if triples else None
         self.trends["delta_phi_vs_delta_z"] = {"fit_all_mu_below_10": f,
                                                "points": {k: list(v) for k, v in delta.items()}}
         self.save(fig, "fig04_phi_vs_z", "Fig. 4: φ against z̄, and Δφ against Δz̄")
@@ -359,12 +502,14 @@ class Study:
         ax.set_ylabel("Ō (mean sphericity of soft particles)")
         t = {}
         for mu in self.mus:
-            k, o, _ = self.series(mu, "mean_sphericity", 0.0)
+            k, o, rs = self.series(mu, "mean_sphericity", 0.0)
             ok = np.isfinite(o)
             if ok.sum() >= 1:
                 t[f"{mu:g}"] = {"kappa": k[ok].tolist(), "O": o[ok].tolist(),
+                                "O_se_over_seeds": [self.seed_se(r, "mean_sphericity") for r, g in zip(rs, ok) if g],
                                 "with_increasing_kappa": self.direction(o[ok]),
-                                "fit": linear_fit(k[ok], o[ok])}
+                                "fit": seed_linear_fit(*self.fit_points([r for r, g in zip(rs, ok) if g],
+                                                                        "kappa", "mean_sphericity"))}
         self.trends["sphericity_vs_kappa"] = t
         self.save(fig, "fig05_sphericity_vs_kappa", "Fig. 5: Ō(κ); error bars: std over soft particles")
 
@@ -515,8 +660,9 @@ class Study:
         return "centroids"
 
     # fig08 - fig11 ---------------------------------------------------------------------------
-    def scatter_all(self, ax, xkey, ykey, points=None):
-        """All runs: marker per mu, colour per kappa; points = {run: (x, y)} overrides the keys."""
+    def scatter_all(self, ax, xkey, ykey, points=None, errors=None):
+        """All runs: marker per mu, colour per kappa; points = {run: (x, y)} overrides the keys
+        (errors = {run: (x_se, y_se)} its error bars). Several seeds: mean ± s.e. over them."""
         from matplotlib.lines import Line2D
         for r in self.runs:
             xy = points.get(r["run"]) if points is not None else (self.value(r, xkey), self.value(r, ykey))
@@ -524,6 +670,11 @@ class Study:
                 continue
             st = self.mu_style(r["mu"])
             ax.plot(*xy, ls="none", marker=st["marker"], color=self.kappa_colour(r["kappa"]), mec="k", mew=0.4)
+            if r["n_seeds"] > 1:
+                e = errors.get(r["run"]) if errors is not None else (self.seed_se(r, xkey), self.seed_se(r, ykey))
+                if e is not None:
+                    ax.errorbar(*xy, xerr=e[0], yerr=e[1], ls="none", color=self.kappa_colour(r["kappa"]),
+                                lw=0.7, capsize=2)
         handles = [Line2D([], [], ls="none", marker=self.mu_style(m)["marker"], color="w", mec="k", label=f"μ = {m:g}")
                    for m in self.mus]
         handles += [Line2D([], [], ls="none", marker="o", color=self.kappa_colour(k), label=f"κ = {k:g}")
@@ -570,10 +721,11 @@ class Study:
         eta = np.array([self.value(r, "eta") for r in self.runs])
         n = np.linspace(np.nanmin(nb) - 0.2, np.nanmax(nb) + 0.2, 10) if np.isfinite(nb).any() else np.linspace(3.5, 6, 10)
         handles += ax.plot(n, 0.0612 * n - 0.2127, "k-", lw=1, label="paper: η = 0.0612 n̄ − 0.2127")
-        f = linear_fit(nb, eta)
+        f = seed_linear_fit(*self.fit_points(self.runs, "mean_cell_order", "eta"))
         if f:
+            sl, ic, r2 = fit_label(f, 4)
             handles += ax.plot(n, f["slope"] * n + f["intercept"], "k--", lw=0.8,
-                    label=f"fit: η = {f['slope']:.4f} n̄ {f['intercept']:+.4f} (R² = {f['R2']:.3f})")
+                    label=f"fit: η = ({sl}) n̄ + ({ic}) (R² = {r2})")
         ok = np.isfinite(nb) & np.isfinite(eta)
         self.trends["eta_vs_n"] = {"fit": f, "paper": {"slope": 0.0612, "intercept": -0.2127},
                                    "rms_from_paper_line": float(np.sqrt(np.mean((eta[ok] - (0.0612 * nb[ok] - 0.2127)) ** 2)))
@@ -591,10 +743,11 @@ class Study:
         y = np.array([self.value(r, "phi_prime") for r in self.runs])
         xs = np.linspace(np.nanmin(x) * 0.9, np.nanmax(x) * 1.05, 10) if np.isfinite(x).any() else np.linspace(0.5, 2, 10)
         handles += ax.plot(xs, -0.150 * xs + 0.957, "k-", lw=1, label="paper: φ' = −0.150 x + 0.957 (R² = 0.883)")
-        f = linear_fit(x, y)
+        f = seed_linear_fit(*self.fit_points(self.runs, key, "phi_prime"))
         if f:
+            sl, ic, r2 = fit_label(f)
             handles += ax.plot(xs, f["slope"] * xs + f["intercept"], "k--", lw=0.8,
-                    label=f"fit: φ' = {f['slope']:.3f} x {f['intercept']:+.3f} (R² = {f['R2']:.3f})")
+                    label=f"fit: φ' = ({sl}) x + ({ic}) (R² = {r2})")
         self.trends["phi_prime_vs_cell_area"] = {"fit": f, "paper": {"slope": -0.150, "intercept": 0.957, "R2": 0.883}}
         ax.set_xlabel(r"$x = \bar{A}_c / \bar{A}_g$")
         ax.set_ylabel("φ' = (1 − η) φ")
@@ -611,13 +764,25 @@ class Study:
             ax.set_visible(False)
         return fig, list(axs.flat[:n])
 
+    @staticmethod
+    def mean_distribution(p, key):
+        """[(n, P(n))] of analysis.json, averaged over the point's seeds (0 where a seed has no n)."""
+        ds = [r["analysis"][key] for r in p.get("seeds", [p]) if r.get("analysis")]
+        ns = sorted({int(k) for d in ds for k in d})
+        return [(n, float(np.mean([d.get(str(n), 0.0) for d in ds]))) for n in ns]
+
+    def seed_column(self, p, file, name):
+        """A column of each of the point's runs' file, concatenated over its seeds."""
+        parts = [read_csv_columns(os.path.join(r["dir"], file), [name])[name] for r in p.get("seeds", [p])]
+        return np.concatenate(parts) if parts else np.array([])
+
     def fig12(self):
         fig, axs = self.mu_panels()
         for ax, mu in zip(axs, self.mus):
             for r in sorted([r for r in self.runs if r["mu"] == mu and r["analysis"]], key=lambda r: r["kappa"]):
-                a, c = r["analysis"], self.kappa_colour(r["kappa"])
-                cod = sorted((int(k), v) for k, v in a["cell_order_distribution"].items())
-                me = sorted((int(k), v) for k, v in a["max_entropy_distribution"].items())
+                c = self.kappa_colour(r["kappa"])
+                cod = self.mean_distribution(r, "cell_order_distribution")
+                me = self.mean_distribution(r, "max_entropy_distribution")
                 ax.plot(*zip(*cod), "o", color=c, ms=4, mfc="none", label=f"κ = {r['kappa']:g}")
                 ax.plot(*zip(*me), "-", color=c, lw=1)
             ax.set_yscale("log")
@@ -631,7 +796,7 @@ class Study:
         fig, axs = self.mu_panels()
         for ax, mu in zip(axs, self.mus):
             for r in sorted([r for r in self.runs if r["mu"] == mu], key=lambda r: r["kappa"]):
-                u = read_csv_columns(os.path.join(r["dir"], "quadrons.csv"), ["u"])["u"]
+                u = self.seed_column(r, "quadrons.csv", "u")
                 if len(u) < 5:
                     continue
                 c = self.kappa_colour(r["kappa"])
@@ -680,7 +845,7 @@ class Study:
         for ax, kappa in zip(axs.flat, ks):
             allh = []
             for r in sorted([r for r in self.runs if r["kappa"] == kappa], key=lambda r: r["mu"]):
-                h = read_csv_columns(os.path.join(r["dir"], "cells.csv"), ["h_hat"])["h_hat"]
+                h = self.seed_column(r, "cells.csv", "h_hat")
                 h = h[h > 0]
                 if len(h) < 5:
                     continue
@@ -719,14 +884,14 @@ class Study:
         for key in ("weibull_m", "weibull_v"):
             v = np.array([self.value(r, key) for r in self.runs])
             w = np.array([self.value(r, key + "_ci_high") - self.value(r, key + "_ci_low") for r in self.runs])
-            k = np.array([r["kappa"] for r in self.runs])
             ok = np.isfinite(v)
             if ok.any():
                 t[key[8:]] = {"mean": float(v[ok].mean()), "std_across_runs": float(v[ok].std(ddof=1)) if ok.sum() > 1 else None,
                               "cv": float(v[ok].std(ddof=1) / v[ok].mean()) if ok.sum() > 1 else None,
                               "min": float(v[ok].min()), "max": float(v[ok].max()),
                               "mean_ci_width": float(np.nanmean(w[ok])),
-                              "fit_vs_kappa": linear_fit(k[ok], v[ok])}
+                              "fit_vs_kappa": seed_linear_fit(*self.fit_points([r for r, g in zip(self.runs, ok) if g],
+                                                                               "kappa", key))}
         t["pooled_over_mu_per_kappa"] = getattr(self, "pooled_weibull", {})
         # h-hat has mean 1 by construction, so a Weibull fit has v close to 1/Gamma(1 + 1/m): v follows m
         m = np.array([self.value(r, "weibull_m") for r in self.runs])
@@ -754,9 +919,8 @@ class Study:
         for title, rs in groups:
             tc, ts = [], []
             for r in rs:
-                c = read_csv_columns(os.path.join(r["dir"], "cells.csv"), ["theta_c", "theta_sigma"])
-                tc += list(c["theta_c"])
-                ts += list(c["theta_sigma"])
+                tc += list(self.seed_column(r, "cells.csv", "theta_c"))
+                ts += list(self.seed_column(r, "cells.csv", "theta_sigma"))
             # 12 x 12 bins as softpack analyse, fewer for small samples (about 10 cells per bin row)
             n_bins = int(np.clip(math.sqrt(len(tc) / 10), 4, 12))
             p = joint_orientation_pdf(tc, ts, n_bins) if tc else np.zeros((12, 12))
@@ -780,10 +944,80 @@ class Study:
         self.written.append("fig17_orientation_joint_pdf")
         self.trends["joint_pdf_pooled_S"] = {t: s for t, _, s, _ in data}
 
-    def fig18(self):
-        fig, ax = plt.subplots(figsize=(4.5, 3.4))
+    # The co-axiality split (SPEC §8, §9): S over the cells of one order, or of one composition
+    # of their corner particles, from a run's cells.csv (theta_c, theta_sigma, order and, written
+    # since the split exists, n_soft_corners; a run without that column has composition only if
+    # it has no soft body: all its cells are hard).
+    ORDER_GROUPS = ["3", "4", "5", "6+"]
+    COMPOSITION_GROUPS = ["hard", "mixed", "soft"]
+    GROUP_COLOURS = {"3": "tab:blue", "4": "tab:orange", "5": "tab:green", "6+": "tab:red",
+                     "hard": "0.25", "mixed": "tab:purple", "soft": "tab:olive"}
 
-        def se(rs):  # standard error of <cos 2(theta_c - theta_sigma)> over a run's cells
+    def run_split(self, r):
+        """{group: (n_cells, S, standard error over cells)} by order and by composition (None if
+        unknown) of one run, and the run's n_cells."""
+        cache = self.__dict__.setdefault("_split_cache", {})
+        if r["dir"] not in cache:
+            cache[r["dir"]] = self._run_split(r)
+        return cache[r["dir"]]
+
+    def _run_split(self, r):
+        path = os.path.join(r["dir"], "cells.csv")
+        header = csv_header(path)
+        if not header:
+            return None, None, 0
+        c = read_csv_columns(path, ["order", "theta_c", "theta_sigma"])
+        x = np.cos(2 * (c["theta_c"] - c["theta_sigma"]))
+        order = c["order"].astype(int)
+        if "n_soft_corners" in header:
+            ns = read_csv_columns(path, ["n_soft_corners"])["n_soft_corners"].astype(int)
+            comp = np.where(ns == 0, "hard", np.where(ns == order, "soft", "mixed"))
+        elif self.value(r, "n_soft") == 0:
+            comp = np.full(len(x), "hard")
+        else:
+            comp = None
+
+        def group(mask):
+            n = int(mask.sum())
+            return (n, float(x[mask].mean()) if n else math.nan,
+                    float(x[mask].std(ddof=1) / math.sqrt(n)) if n > 1 else math.nan)
+
+        by_order = {g: group(order >= 6 if g == "6+" else order == int(g)) for g in self.ORDER_GROUPS}
+        by_comp = {g: group(comp == g) for g in self.COMPOSITION_GROUPS} if comp is not None else None
+        return by_order, by_comp, len(x)
+
+    def split_point(self, p, which):
+        """{group: dict(S, S_se, n_cells, fraction, fraction_se)} of a (kappa, mu) point: one run's
+        S with its standard error over cells, or with several seeds the mean and standard error
+        over them (of S, of the count and of the fraction of the run's cells)."""
+        per_seed = []
+        for r in p.get("seeds", [p]):
+            o, k, n = self.run_split(r)
+            d = o if which == "order" else k
+            if d is not None and n:
+                per_seed.append((d, n))
+        if not per_seed:
+            return None
+        out = {}
+        for g in (self.ORDER_GROUPS if which == "order" else self.COMPOSITION_GROUPS):
+            s = [d[g][1] for d, _ in per_seed]
+            cnt = [d[g][0] for d, _ in per_seed]
+            frac = [d[g][0] / n for d, n in per_seed]
+            if len(per_seed) == 1:
+                se, frac_se = per_seed[0][0][g][2], math.nan
+            else:
+                se, frac_se = standard_error(s), standard_error(frac)
+            finite = [v for v in s if math.isfinite(v)]
+            out[g] = {"S": float(np.mean(finite)) if finite else math.nan, "S_se": se,
+                      "n_cells": float(np.mean(cnt)), "fraction": float(np.mean(frac)), "fraction_se": frac_se,
+                      "n_seeds_with_cells": len(finite)}
+        return out
+
+    def fig18(self):
+        fig, axs = plt.subplots(2, 3, figsize=(12.5, 6.6))
+        ax = axs[0][0]
+
+        def se(rs):  # one seed: standard error of <cos 2(theta_c - theta_sigma)> over the run's cells
             e = []
             for r in rs:
                 c = read_csv_columns(os.path.join(r["dir"], "cells.csv"), ["theta_c", "theta_sigma"])
@@ -794,12 +1028,87 @@ class Study:
         fits = self.per_mu_vs_kappa(ax, "coaxiality_S", err=se, fit=True)
         ax.axhline(0, color="0.5", lw=0.5)
         ax.set_ylabel(r"$S = \langle \cos 2(\theta^c - \theta^\sigma) \rangle$")
+        ax.set_title("(a) all cells; dashed: least-squares lines", loc="left", fontsize=8)
         s = np.array([self.value(r, "coaxiality_S") for r in self.runs])
-        k = np.array([r["kappa"] for r in self.runs])
         self.trends["coaxiality_S"] = {"all_positive": bool(np.all(s[np.isfinite(s)] > 0)),
                                        "min": float(np.nanmin(s)), "max": float(np.nanmax(s)),
-                                       "fit_all_runs_vs_kappa": linear_fit(k, s), **self.slope_summary(fits)}
-        self.save(fig, "fig18_coaxiality_vs_kappa", "Fig. 18: S(κ); error bars: standard error over cells")
+                                       "fit_all_runs_vs_kappa": seed_linear_fit(*self.fit_points(self.runs, "kappa",
+                                                                                                  "coaxiality_S")),
+                                       **self.slope_summary(fits)}
+        # (b), (c): S of each group against kappa, one line per (group, mu), colour per group,
+        # marker per mu, the mu slightly apart along kappa; (e), (f): the fraction of cells in it.
+        dk = 0.004 * max(self.kappas + [0.1]) / 0.4
+        split_trends = {}
+        for col, which, groups, title in ((1, "order", self.ORDER_GROUPS, "by cell order n"),
+                                          (2, "composition", self.COMPOSITION_GROUPS, "by corner particles")):
+            axs_s, axs_f = axs[0][col], axs[1][col]
+            t = {}
+            for im, mu in enumerate(self.mus):
+                rs = sorted([r for r in self.runs if r["mu"] == mu], key=lambda r: r["kappa"])
+                pts = [(r["kappa"], self.split_point(r, which)) for r in rs]
+                pts = [(k, d) for k, d in pts if d is not None]
+                if not pts:
+                    continue
+                t[f"{mu:g}"] = {f"{k:g}": d for k, d in pts}
+                st = self.mu_style(mu)
+                off = (im - (len(self.mus) - 1) / 2) * dk
+                for g in groups:
+                    k = np.array([k for k, _ in pts]) + off
+                    for a, key, ekey in ((axs_s, "S", "S_se"), (axs_f, "fraction", "fraction_se")):
+                        y = np.array([d[g][key] for _, d in pts])
+                        e = np.array([d[g][ekey] for _, d in pts])
+                        ok = np.isfinite(y)
+                        if ok.any():
+                            a.errorbar(k[ok], y[ok], yerr=np.where(np.isfinite(e[ok]), e[ok], 0), ls="-", lw=0.7,
+                                       marker=st["marker"], ms=3.5, mfc="none", capsize=2,
+                                       color=self.GROUP_COLOURS[g])
+            split_trends[which] = t
+            from matplotlib.lines import Line2D
+            handles = [Line2D([], [], color=self.GROUP_COLOURS[g], lw=1.5,
+                              label=(f"n = {g}" if which == "order" else f"{g} corners" if g != "mixed" else "mixed"))
+                       for g in groups]
+            handles += [Line2D([], [], ls="none", marker=self.mu_style(m)["marker"], color="k", mfc="none",
+                               label=f"μ = {m:g}") for m in self.mus]
+            axs_s.axhline(0, color="0.5", lw=0.5)
+            axs_s.set_ylabel(r"$S$ over the group's cells")
+            axs_s.set_title(f"({'b' if col == 1 else 'c'}) S {title}", loc="left", fontsize=8)
+            axs_f.set_ylabel("fraction of the run's cells")
+            axs_f.set_title(f"({'e' if col == 1 else 'f'}) cells {title}", loc="left", fontsize=8)
+            for a in (axs_s, axs_f):
+                a.set_xlabel("κ")
+                a.set_xlim(-0.02, max(self.kappas + [0.0]) * 1.06 + 0.02)
+            legend(axs_s, handles=handles, fontsize=6, ncol=2)
+        # (d): how well the groups add up: sum_k f_k S_k (by order) against the run's S
+        ax = axs[1][0]
+        worst = 0.0
+        for p in self.runs:
+            for r in p.get("seeds", [p]):
+                for which in ("order", "composition"):
+                    o, k, n = self.run_split(r)
+                    d = o if which == "order" else k
+                    if d is None or not n:
+                        continue
+                    total = sum(v[0] * v[1] for v in d.values() if v[0]) / n
+                    worst = max(worst, abs(total - self.value(r, "coaxiality_S")))
+        for mu in self.mus:
+            st = self.mu_style(mu)
+            rs = sorted([r for r in self.runs if r["mu"] == mu], key=lambda r: r["kappa"])
+            k = np.array([r["kappa"] for r in rs])
+            n = np.array([self.value(r, "n_cells") for r in rs])
+            e = np.array([self.seed_se(r, "n_cells") for r in rs])
+            ax.errorbar(k, n, yerr=np.where(np.isfinite(e), e, 0), ls="-", lw=1, capsize=2, **st)
+        ax.set_xlabel("κ")
+        ax.set_ylabel("cells per run")
+        ax.set_title(f"(d) cells; Σ_groups n_k S_k / n vs S: max |Δ| = {worst:.1e}", loc="left", fontsize=8)
+        legend(ax, fontsize=6)
+        self.trends["coaxiality_S_split"] = {
+            "note": "S over the cells of one order (6+: n >= 6) or composition (corner particles all hard, "
+                    "both, all soft) from cells.csv; per mu and kappa: S, S_se (one seed: standard error "
+                    "over cells; several: over seeds), n_cells, fraction of the run's cells",
+            "max_abs_count_weighted_minus_S": worst, **split_trends}
+        self.save(fig, "fig18_coaxiality_vs_kappa",
+                  "Fig. 18: S(κ), in all cells and split by cell order and by corner particles; "
+                  "error bars: standard error over cells")
 
     def checks(self):
         """The paper's statements as yes/no on this data (None where the data cannot say)."""
@@ -839,11 +1148,12 @@ class Study:
                 plt.close("all")
                 print(f"plot_study: {name} not drawn: {type(e).__name__}: {e}", file=sys.stderr)
                 self.notes[name] = f"not drawn: {type(e).__name__}: {e}"
-        walls = [self.value(r, "run_wall_seconds") for r in self.runs]
-        out = {"study_dir": os.path.normpath(self.dir), "N": self.N, "n_runs": len(self.runs),
-               "runs": [r["run"] for r in self.runs], "missing": self.missing, "failed": self.failed,
+        walls = [self.value(r, "run_wall_seconds") for r in self.all_runs]
+        out = {"study_dir": os.path.normpath(self.dir), "N": self.N, "n_runs": len(self.all_runs),
+               "n_points": len(self.runs), "seeds_per_point": {r["run"]: r["n_seeds"] for r in self.runs},
+               "runs": [r["run"] for r in self.all_runs], "missing": self.missing, "failed": self.failed,
                "mean_run_wall_seconds": float(np.nanmean(walls)) if walls else None,
-               "run_wall_seconds": {r["run"]: self.value(r, "run_wall_seconds") for r in self.runs},
+               "run_wall_seconds": {r["run"]: self.value(r, "run_wall_seconds") for r in self.all_runs},
                "notes": self.notes, "checks": self.checks(), **self.trends}
         with open(os.path.join(self.out, "trends.json"), "w") as f:
             json.dump(rounded(out), f, indent=2, default=lambda o: None)
@@ -872,7 +1182,8 @@ def main():
     if not s.runs:
         sys.exit(f"plot_study: no finished run in {a.study_dir}/sweep.csv")
     s.run()
-    print(f"plot_study: {len(s.runs)} runs ({s.N_text}); wrote {len(s.written)} figures (PNG + PDF) "
+    print(f"plot_study: {len(s.all_runs)} runs ({s.N_text}"
+          f"{'; ' + str(len(s.runs)) + ' (kappa, mu) points, seeds pooled' if s.seeded else ''}); wrote {len(s.written)} figures (PNG + PDF) "
           f"and trends.json into {s.out}")
     if s.missing:
         print(f"plot_study: {len(s.missing)} runs missing (not finished yet):\n  " + "\n  ".join(s.missing))
