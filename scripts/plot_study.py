@@ -724,8 +724,9 @@ class Study:
         f = seed_linear_fit(*self.fit_points(self.runs, "mean_cell_order", "eta"))
         if f:
             sl, ic, r2 = fit_label(f, 4)
-            handles += ax.plot(n, f["slope"] * n + f["intercept"], "k--", lw=0.8,
-                    label=f"fit: η = ({sl}) n̄ + ({ic}) (R² = {r2})")
+            text = (f"fit: η = {f['slope']:.4f} n̄ {f['intercept']:+.4f} (R² = {f['R2']:.3f})" if f["n_seeds"] == 1
+                    else f"fit: η = ({sl}) n̄ + ({ic}) (R² = {r2})")
+            handles += ax.plot(n, f["slope"] * n + f["intercept"], "k--", lw=0.8, label=text)
         ok = np.isfinite(nb) & np.isfinite(eta)
         self.trends["eta_vs_n"] = {"fit": f, "paper": {"slope": 0.0612, "intercept": -0.2127},
                                    "rms_from_paper_line": float(np.sqrt(np.mean((eta[ok] - (0.0612 * nb[ok] - 0.2127)) ** 2)))
@@ -746,8 +747,9 @@ class Study:
         f = seed_linear_fit(*self.fit_points(self.runs, key, "phi_prime"))
         if f:
             sl, ic, r2 = fit_label(f)
-            handles += ax.plot(xs, f["slope"] * xs + f["intercept"], "k--", lw=0.8,
-                    label=f"fit: φ' = ({sl}) x + ({ic}) (R² = {r2})")
+            text = (f"fit: φ' = {f['slope']:.3f} x {f['intercept']:+.3f} (R² = {f['R2']:.3f})" if f["n_seeds"] == 1
+                    else f"fit: φ' = ({sl}) x + ({ic}) (R² = {r2})")
+            handles += ax.plot(xs, f["slope"] * xs + f["intercept"], "k--", lw=0.8, label=text)
         self.trends["phi_prime_vs_cell_area"] = {"fit": f, "paper": {"slope": -0.150, "intercept": 0.957, "R2": 0.883}}
         ax.set_xlabel(r"$x = \bar{A}_c / \bar{A}_g$")
         ax.set_ylabel("φ' = (1 − η) φ")
