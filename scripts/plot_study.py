@@ -5,11 +5,11 @@ Usage: /usr/bin/python3 scripts/plot_study.py STUDY_DIR [--out FIGDIR]
 
 Reads STUDY_DIR/sweep.csv (one row per finished run) and, for each run,
 STUDY_DIR/runs/soft_fraction=K/friction_coefficient=M[/seed=S]/{analysis.json, cells.csv,
-quadrons.csv, final.h5} (the directory named in sweep.csv's `run` column). Writes into FIGDIR (default STUDY_DIR/figures) the figures below as PNG and PDF, and
-trends.json: the fitted trends that doc/study.md quotes, with yes/no `checks` of the paper's
-statements. Runs that are missing (a sweep not finished yet; the expected grid is Sweep/Entries
-of a *.prm in STUDY_DIR, following includes, with its seeds if it sweeps Particles/Seed, else
-the paper's 5 x 4) or failed are listed on
+quadrons.csv, final.h5} (the directory named in sweep.csv's `run` column). Writes into FIGDIR
+(default STUDY_DIR/figures) the figures below as PNG and PDF, and trends.json: the fitted trends
+that doc/study.md quotes, with yes/no `checks` of the paper's statements. Runs that are missing
+(a sweep not finished yet; the expected grid is Sweep/Entries of a *.prm in STUDY_DIR, following
+includes, with its seeds if it sweeps Particles/Seed, else the paper's 5 x 4) or failed are listed on
 stdout and in trends.json; the figures show what exists. N (n_particles) is in every title.
 Markers are per mu; in the all-run scatters the colour is kappa.
 
