@@ -1,3 +1,4 @@
+#include <softpack/app/loading_protocol.h>
 #include <softpack/base/input_error.h>
 #include <softpack/base/output_directory.h>
 #include <softpack/base/parameters.h>
@@ -247,6 +248,11 @@ namespace softpack
   void CompressionParameters::declare_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Compression");
+    prm.declare_entry("Loading protocol", "isotropic compression", dealii::Patterns::Anything(),
+                      "What the walls do to the packing (Scene = isotropic compression), by name; one of: " +
+                        loading_protocols().list() +
+                        ". isotropic compression: SPEC §2, the servo at the Confining pressure until jammed, "
+                        "with the entries below. doc/extending-loading-protocols.md adds a protocol.");
     prm.declare_entry("Wall control", "stress", Selection("stress|fixed"),
                       "stress: shrink the domain affinely, then hold the walls at the confining pressure "
                       "until jammed; fixed: walls stay where they are for Maximum number of steps.");
@@ -295,6 +301,7 @@ namespace softpack
   void CompressionParameters::parse_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Compression");
+    loading_protocol = prm.get("Loading protocol");
     wall_control = prm.get("Wall control") == "stress" ? WallControl::stress : WallControl::fixed;
     confining_pressure    = prm.get_double("Confining pressure");
     max_strain_rate       = prm.get_double("Maximum strain rate");
@@ -480,6 +487,9 @@ namespace softpack
     if (!material_laws().contains(soft_material.law))
       throw InputError(file + ": the entry 'Soft material/Material law' = " +
                        material_laws().unknown_name_message(soft_material.law));
+    if (!loading_protocols().contains(compression.loading_protocol))
+      throw InputError(file + ": the entry 'Compression/Loading protocol' = " +
+                       loading_protocols().unknown_name_message(compression.loading_protocol));
     if (contact.law != "Hookean" && particles.soft_fraction > 0. && scene == "isotropic compression")
       throw InputError(file + ": the entry 'Contact/Contact law' = '" + contact.law +
                        "' applies to hard disc–disc contacts only; a mixture (Particles/Soft fraction > 0) "
@@ -567,6 +577,18 @@ namespace softpack
       chain.pop_back();
     }
 
+    // The effective text of @p prm (ShortPRM), stored in every final.h5 and checkpoint.h5 and in
+    // a sweep's run.prm. Compression/Loading protocol, added after softpack 0.4, is left out while
+    // it names the default protocol: a run under isotropic compression then stores the text it
+    // stored before (its snapshots and checkpoints the same bytes; checkpoints and finished sweep
+    // runs from before the entry still match), and reading the text back gives the default.
+    std::string effective_text(const ParameterHandler &prm)
+    {
+      std::ostringstream out;
+      prm.print_parameters(out, ParameterHandler::ShortPRM);
+      return std::regex_replace(out.str(), std::regex("\n +set Loading protocol += isotropic compression *\n"), "\n");
+    }
+
     // Declares every entry and reads the file into @p prm; a bad file becomes an InputError.
     void parse_file(ParameterHandler &prm, const std::string &file_name)
     {
@@ -621,9 +643,7 @@ namespace softpack
         for (std::size_t k = 0; k + 1 < parts.size(); ++k)
           prm.leave_subsection();
       }
-    std::ostringstream out;
-    prm.print_parameters(out, ParameterHandler::ShortPRM);
-    return out.str();
+    return effective_text(prm);
   }
 
   Parameters Parameters::read(const std::string &file_name, std::string *effective_prm)
@@ -646,9 +666,7 @@ namespace softpack
     p.check(shown);
     if (effective_prm)
       {
-        std::ostringstream s;
-        prm.print_parameters(s, ParameterHandler::ShortPRM);
-        *effective_prm = s.str();
+        *effective_prm = effective_text(prm);
       }
     return p;
   }

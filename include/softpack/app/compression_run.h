@@ -11,8 +11,9 @@ namespace softpack
 
   /**
    * @brief A packing set up for the compression protocol: the bodies and their solver, owned
-   * together, and what the run reports of them beside the common measurements. The hard-disc
-   * and the mixture scene (app/hard_disc_scene.cc, app/mixture_scene.cc) differ only here.
+   * together, and what the run reports of them beside the common measurements (a LoadingRun,
+   * app/loading_protocol.h, owns it). The hard-disc and the mixture scene
+   * (app/hard_disc_scene.cc, app/mixture_scene.cc) differ only here.
    */
   class CompressionScene
   {
@@ -40,11 +41,21 @@ namespace softpack
   /** Hard discs and soft FE bodies (Soft fraction > 0) from a random gas. */
   std::unique_ptr<CompressionScene> make_mixture_scene(const Parameters &p);
 
+  class LoadingProtocol;
+
   /**
-   * SPEC §2's protocol, once for every scene: affine compression and the stress servo, the
-   * stability and jamming checks, the time series, ParaView frames, progress with an ETA and
-   * checkpoints (resumed if Checkpoint/Resume finds one); at the end final.h5, summary.json and
-   * the cell analysis. An unstable run stops with its last good state in last_good.h5.
+   * SPEC §2's protocol, `isotropic compression`, the built-in loading protocol (registered in
+   * loading_protocols(), app/loading_protocol.h): affine compression and the stress servo, the
+   * jamming check, a loose stage and FIRE as options.
+   */
+  std::unique_ptr<LoadingProtocol> make_isotropic_compression(const Parameters &p);
+
+  /**
+   * A packing run, the same as run_loading() (app/loading_protocol.h): the protocol that
+   * Compression/Loading protocol names (isotropic compression by default), with the stability
+   * and jamming checks, the time series, ParaView frames, progress with an ETA and checkpoints
+   * (resumed if Checkpoint/Resume finds one); at the end final.h5, summary.json and the cell
+   * analysis. An unstable run stops with its last good state in last_good.h5.
    * Returns the exit code.
    */
   int run_compression(const Parameters &p, const std::string &prm_text, const std::string &prm_file);

@@ -91,7 +91,10 @@ namespace softpack
     void        parse_parameters(dealii::ParameterHandler &prm);
   };
 
-  /** @brief The compression protocol (SPEC §2) and its jamming criterion. */
+  /**
+   * @brief The loading protocol by name (isotropic compression, SPEC §2, by default), its servo
+   * and its jamming criterion.
+   */
   struct CompressionParameters
   {
     enum class WallControl
@@ -99,6 +102,7 @@ namespace softpack
       stress,
       fixed
     };
+    std::string loading_protocol      = "isotropic compression"; // by name (app/loading_protocol.h)
     WallControl wall_control          = WallControl::stress;
     double      confining_pressure    = 1e6;  // σ₀ [Pa]
     double      max_strain_rate       = 5.0;  // ε̇₀ [1/s]
