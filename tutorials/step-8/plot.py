@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """step-8: pressure against packing fraction and against volumetric strain along the cycles.
 
-Usage: plot.py OUT.png STEP8.csv   (the CSV file step-8 writes:
-step,cycle,branch,pressure_over_sigma0,phi,volumetric_strain)
+Usage: plot.py OUT.png STEP8.csv [OTHER.csv]   (the CSV files step-8 writes:
+step,cycle,branch,pressure_over_sigma0,phi,volumetric_strain); the first cycle of OTHER.csv, a
+run of the same packing at another strain rate, is drawn in black in the right panel.
 """
 import csv
 import sys
@@ -14,16 +15,23 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 out, path = sys.argv[1:3]
-rows = list(csv.DictReader(open(path)))
-# Consecutive rows of one (cycle, branch) form a segment.
-segments = []
-for r in rows:
-    key = (int(float(r["cycle"])), r["branch"])
-    if not segments or segments[-1][0] != key:
-        segments.append((key, []))
-    segments[-1][1].append((float(r["phi"]), float(r["pressure_over_sigma0"]), float(r["volumetric_strain"])))
-# Strain from the jammed state at the end of the first compression.
-eps0 = [s for (c, b), s in segments if b == "compression"][-1][-1][2]
+other = sys.argv[3] if len(sys.argv) > 3 else None
+
+
+def read_segments(path):
+    """Consecutive rows of one (cycle, branch) form a segment."""
+    segments = []
+    for r in csv.DictReader(open(path)):
+        key = (int(float(r["cycle"])), r["branch"])
+        if not segments or segments[-1][0] != key:
+            segments.append((key, []))
+        segments[-1][1].append((float(r["phi"]), float(r["pressure_over_sigma0"]), float(r["volumetric_strain"])))
+    # Strain from the jammed state at the end of the first compression.
+    eps0 = [s for (c, b), s in segments if b == "compression"][-1][-1][2]
+    return segments, eps0
+
+
+segments, eps0 = read_segments(path)
 
 fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.4))
 for (cycle, branch), pts in segments:
@@ -44,6 +52,16 @@ for (cycle, branch), pts in segments:
 # Both panels show the cycles and the end of the compression.
 phis = np.array([q[0] for (c, br), pts in segments if br != "compression" for q in pts])
 a.set_xlim(phis.min() - 0.04, phis.max() + 0.01)
+if other:
+    first = True
+    segs, e0 = read_segments(other)
+    for (cycle, branch), pts in segs:
+        if cycle == 1 and branch in ("unloading", "reloading"):
+            p = np.array(pts)
+            b.plot(1e3 * (p[:, 2] - e0), p[:, 1], color="k", lw=0.8, ls="-" if branch == "unloading" else "--",
+                   label="cycle 1 of %s" % other if first else None)
+            first = False
+    b.legend(fontsize=7, loc="upper left")
 a.set_xlabel("φ")
 a.set_ylabel("P / σ₀  (mean wall pressure)")
 a.set_title("pressure and packing fraction")
