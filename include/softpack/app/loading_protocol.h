@@ -41,8 +41,9 @@ namespace softpack
    *       continue;
    *     const auto jam = run.measure(run.criterion(sigma)); // network, metrics, stability
    *     run.record();                     // a time-series row and a ParaView frame, where due
+   *     if (jam.jammed)
+   *       break;
    *     run.write_checkpoint_if_due(*this);
-   *     if (jam.jammed) break;
    *   }
    * @endcode
    */
