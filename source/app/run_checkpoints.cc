@@ -109,11 +109,19 @@ namespace softpack
       const auto it = m.find(key);
       return it == m.end() ? std::string("(no such entry)") : "'" + it->second + "'";
     };
+    // An entry added to softpack after the checkpoint was written (absent from its text) is taken
+    // at its default there: a run that leaves it at the default resumes.
+    static const auto defaults = entries(Parameters::default_text());
     std::map<std::string, std::string> all = a;
     all.insert(b.begin(), b.end());
     for (const auto &[key, value] : all)
-      if (!may_differ(key) && (a.count(key) != b.count(key) || a.at(key) != b.at(key)))
-        return "'" + key + "' is " + show(b, key) + " here and " + show(a, key) + " in the checkpoint";
+      {
+        if (may_differ(key))
+          continue;
+        const bool added = !a.count(key) && b.count(key) && defaults.count(key) && defaults.at(key) == b.at(key);
+        if (!added && (a.count(key) != b.count(key) || a.at(key) != b.at(key)))
+          return "'" + key + "' is " + show(b, key) + " here and " + show(a, key) + " in the checkpoint";
+      }
     return "";
   }
 

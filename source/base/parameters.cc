@@ -584,15 +584,13 @@ namespace softpack
     }
 
     // The effective text of @p prm (ShortPRM), stored in every final.h5 and checkpoint.h5 and in
-    // a sweep's run.prm. Compression/Loading protocol, added after softpack 0.4, is left out while
-    // it names the default protocol: a run under isotropic compression then stores the text it
-    // stored before (its snapshots and checkpoints the same bytes; checkpoints and finished sweep
-    // runs from before the entry still match), and reading the text back gives the default.
+    // a sweep's run.prm: every entry, so a new entry changes the stored text (a checkpoint from
+    // before it is resumed by comparing values, entry by entry).
     std::string effective_text(const ParameterHandler &prm)
     {
       std::ostringstream out;
       prm.print_parameters(out, ParameterHandler::ShortPRM);
-      return std::regex_replace(out.str(), std::regex("\n +set Loading protocol += isotropic compression *\n"), "\n");
+      return out.str();
     }
 
     // Declares every entry and reads the file into @p prm; a bad file becomes an InputError.
@@ -675,6 +673,13 @@ namespace softpack
         *effective_prm = effective_text(prm);
       }
     return p;
+  }
+
+  std::string Parameters::default_text()
+  {
+    ParameterHandler prm;
+    declare_parameters(prm);
+    return effective_text(prm);
   }
 
   void Parameters::print_manual(std::ostream &out)

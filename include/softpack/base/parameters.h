@@ -226,5 +226,7 @@ namespace softpack
 
     /** The parameter manual (`softpack --print-parameters`). */
     static void print_manual(std::ostream &out);
+    /** The effective text (ShortPRM) of a file that sets nothing: every entry at its default. */
+    static std::string default_text();
   };
 } // namespace softpack
