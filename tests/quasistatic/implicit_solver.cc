@@ -55,6 +55,21 @@ namespace
                                  << "subsection Output\n set Testing = true\nend\n";
   }
 
+  /**
+   * The tangent against central differences of the residual at the current state plus a random
+   * displacement of 1e-3 R (seed @p seed): max over 4 directions of the relative difference.
+   */
+  double tangent_error_off_equilibrium(QuasiStaticSolver &solver, SoftBodies &bodies, const double R,
+                                       const unsigned int seed)
+  {
+    std::mt19937                           rng(seed);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (std::size_t i = 0; i < bodies.n_nodes(); ++i)
+      bodies.x[i] += 1e-3 * R * u(rng), bodies.y[i] += 1e-3 * R * u(rng);
+    solver.assemble_tangent();
+    return softpack_tests::tangent_difference_error(solver, bodies, 1e-6 * R, rng);
+  }
+
   /** max |φ − φ_fine| over the run's load steps in [p_min, p_max], φ_fine interpolated. */
   double curve_error(const std::vector<std::array<double, 3>> &run, const std::vector<std::array<double, 3>> &fine,
                      const double p_min, const double p_max)
@@ -106,12 +121,7 @@ int main()
   // within h of a wall, where the penalty's kink would show as O(1)).
   {
     x_eq = grain.x, y_eq = grain.y;
-    std::mt19937                           rng(7);
-    std::uniform_real_distribution<double> u(-1, 1);
-    for (std::size_t i = 0; i < grain.n_nodes(); ++i)
-      grain.x[i] += 1e-3 * R * u(rng), grain.y[i] += 1e-3 * R * u(rng);
-    solver.assemble_tangent();
-    const double worst = softpack_tests::tangent_difference_error(solver, grain, 1e-6 * R, rng);
+    const double worst = tangent_error_off_equilibrium(solver, grain, R, 7);
     std::printf("tangent: max |dr/dx v (central differences) - K v| / |K v| over 4 directions: %s 1e-7\n",
                 worst < 1e-7 ? "below" : "ABOVE");
     softpack_tests::n_failed += !(worst < 1e-7);
@@ -193,12 +203,7 @@ int main()
         graded_solver.box = Domain{-half, half, -half, half};
         graded_solver.solve(QuasiStaticSolver::Settings{});
       }
-    std::mt19937                           rng(11);
-    std::uniform_real_distribution<double> u(-1, 1);
-    for (std::size_t i = 0; i < body.n_nodes(); ++i)
-      body.x[i] += 1e-3 * R * u(rng), body.y[i] += 1e-3 * R * u(rng);
-    graded_solver.assemble_tangent();
-    const double worst = softpack_tests::tangent_difference_error(graded_solver, body, 1e-6 * R, rng);
+    const double worst = tangent_error_off_equilibrium(graded_solver, body, R, 11);
     std::printf("boundary-refined (%zu nodes, %zu hanging): tangent against central differences %s 1e-7\n",
                 graded.n_nodes(), graded.n_hanging_nodes(), worst < 1e-7 ? "below" : "ABOVE");
     softpack_tests::n_failed += !(worst < 1e-7);
