@@ -58,10 +58,11 @@ namespace softpack
     // Two plates leave the body free to translate in x and to rotate: both dofs of the centre
     // node and the y dof of the node on the +x axis are held (both solvers). They hold by the
     // symmetry of disc, mesh and plates about both axes, so they carry no reaction.
+    std::vector<unsigned int> symmetry;
     if (plates || implicit)
       try
         {
-          QuasiStaticSolver::symmetry_constraints(grain, 0);
+          symmetry = QuasiStaticSolver::symmetry_constraints(grain, 0);
         }
       catch (const std::logic_error &)
         {
@@ -71,8 +72,7 @@ namespace softpack
                            (plates ? "Walls = two plates" : "Solver = implicit") +
                            " holds; take an even degree or Refinements >= 1");
         }
-    const std::vector<unsigned int> held = plates ? QuasiStaticSolver::symmetry_constraints(grain, 0)
-                                                  : std::vector<unsigned int>{};
+    const std::vector<unsigned int> held = plates ? symmetry : std::vector<unsigned int>{};
 
     // The last equilibrium reached, written out when the run has to stop.
     std::vector<double> good_x = grain.x, good_y = grain.y;
@@ -180,7 +180,7 @@ namespace softpack
     if (implicit)
       {
         QuasiStaticSolver solver(grain, k_wall);
-        solver.set_constrained_dofs(QuasiStaticSolver::symmetry_constraints(grain, 0)); // = held with plates
+        solver.set_constrained_dofs(symmetry); // = held with plates
         const QuasiStaticSolver::Settings settings;
         while (pressure() < p_final * (1 - 1e-9))
           {

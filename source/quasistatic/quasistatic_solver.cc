@@ -17,16 +17,6 @@ namespace softpack
     // Direction each wall pushes a body: left +x, right −x, bottom +y, top −y.
     constexpr double push_x[4] = {1, -1, 0, 0}, push_y[4] = {0, 0, 1, -1};
 
-    /** The free nodes (with weights) that node @p k of the expanded numbering follows: itself, or a hanging node's masters. */
-    template <typename F>
-    void for_each_master(const SoftBodyTemplate &tpl, const unsigned int k, F &&f)
-    {
-      if (k < tpl.n_nodes())
-        return f(k, 1.0);
-      const unsigned int h = k - tpl.n_nodes();
-      for (unsigned int j = tpl.hanging_start[h]; j < tpl.hanging_start[h + 1]; ++j)
-        f(tpl.hanging_master[j], tpl.hanging_weight[j]);
-    }
   } // namespace
 
   QuasiStaticSolver::QuasiStaticSolver(SoftBodies &b, const double k, const double k_d, const unsigned int m)
@@ -45,7 +35,7 @@ namespace softpack
         {
           dofs.clear();
           for (unsigned int a = 0; a < n_shape; ++a)
-            for_each_master(tpl, tpl.cell_nodes[c * n_shape + a], [&](const unsigned int k, double) {
+            tpl.for_each_master(tpl.cell_nodes[c * n_shape + a], [&](const unsigned int k, double) {
               for (unsigned int i = 0; i < 2; ++i)
                 dofs.push_back(2 * (bodies.first_node(body) + k) + i);
             });
@@ -187,9 +177,9 @@ namespace softpack
               matrix.add(dofs, k_local);
             else // Cᵀ K C: each row and column to the free nodes it follows
               for (unsigned int a = 0; a < n_shape; ++a)
-                for_each_master(tpl, nodes[a], [&](const unsigned int ka, const double wa) {
+                tpl.for_each_master(nodes[a], [&](const unsigned int ka, const double wa) {
                   for (unsigned int b = 0; b < n_shape; ++b)
-                    for_each_master(tpl, nodes[b], [&](const unsigned int kb, const double wb) {
+                    tpl.for_each_master(nodes[b], [&](const unsigned int kb, const double wb) {
                       for (unsigned int i = 0; i < 2; ++i)
                         for (unsigned int k = 0; k < 2; ++k)
                           matrix.add(2 * (offset + ka) + i, 2 * (offset + kb) + k, wa * wb * k_local(2 * a + i, 2 * b + k));

@@ -87,14 +87,12 @@ namespace softpack
           reference_y[node_of[d]] = support[d][1];
         }
     // The interpolation puts every hanging node where its cells' mapping has it.
+    std::vector<double> expanded_x(n_dofs), expanded_y(n_dofs);
+    expand(reference_x.data(), reference_y.data(), expanded_x.data(), expanded_y.data());
     for (std::size_t h = 0; h < hanging_dofs.size(); ++h)
-      {
-        double hx = 0, hy = 0;
-        for (unsigned int j = hanging_start[h]; j < hanging_start[h + 1]; ++j)
-          hx += hanging_weight[j] * reference_x[hanging_master[j]], hy += hanging_weight[j] * reference_y[hanging_master[j]];
-        if (std::hypot(hx - support[hanging_dofs[h]][0], hy - support[hanging_dofs[h]][1]) > 1e-12)
-          throw std::logic_error("SoftBodyTemplate: a hanging node is off its coarse face");
-      }
+      if (std::hypot(expanded_x[n_free + h] - support[hanging_dofs[h]][0],
+                     expanded_y[n_free + h] - support[hanging_dofs[h]][1]) > 1e-12)
+        throw std::logic_error("SoftBodyTemplate: a hanging node is off its coarse face");
 
     std::vector<double> expanded_mass(n_dofs, 0.0);
     cell_nodes.resize(n_cells_ * n_shape);
@@ -139,14 +137,7 @@ namespace softpack
     // a hanging node's weights sum to one.
     lumped_mass.assign(n_free, 0.0);
     for (std::size_t d = 0; d < n_dofs; ++d)
-      if (node_of[d] < n_free)
-        lumped_mass[node_of[d]] += expanded_mass[d];
-      else
-        {
-          const unsigned int h = node_of[d] - n_free;
-          for (unsigned int j = hanging_start[h]; j < hanging_start[h + 1]; ++j)
-            lumped_mass[hanging_master[j]] += hanging_weight[j] * expanded_mass[d];
-        }
+      for_each_master(node_of[d], [&](const unsigned int k, const double w) { lumped_mass[k] += w * expanded_mass[d]; });
 
     // Boundary faces with their quadrature data.
     {

@@ -60,6 +60,20 @@ namespace softpack
     std::vector<unsigned int> hanging_start{0}, hanging_master;
     std::vector<double>       hanging_weight;
 
+    /**
+     * Calls @p f(free node, weight) for each free node that node @p k of the expanded numbering
+     * follows: itself with weight 1, or a hanging node's masters with their weights.
+     */
+    template <typename F>
+    void for_each_master(const unsigned int k, F &&f) const
+    {
+      if (k < n_nodes())
+        return f(k, 1.0);
+      const unsigned int h = k - n_nodes();
+      for (unsigned int j = hanging_start[h]; j < hanging_start[h + 1]; ++j)
+        f(hanging_master[j], hanging_weight[j]);
+    }
+
     /** Writes the n_expanded_nodes() positions of a body from its n_nodes() free ones. */
     void expand(const double *x, const double *y, double *x_expanded, double *y_expanded) const;
     /** Writes the forces on a body's free nodes from those on its expanded nodes (overwrites). */
