@@ -1,8 +1,11 @@
 #!/bin/bash
 # The paper's study (SPEC §6): softpack sweep on prm/paper_study.prm at N particles, then its figures.
 #
-#   scripts/run_study.sh [N] [OUTDIR]        N default 1000, OUTDIR default doc/study/N<N>
+#   scripts/run_study.sh [N] [OUTDIR] [SEEDS]   N default 1000, OUTDIR default doc/study/N<N>,
+#                                               SEEDS e.g. 1,2,3 (default: the prm's one seed)
 #
+# With SEEDS the sweep sweeps Particles/Seed as its first (slowest) entry, so that every (kappa, mu)
+# of the first seed finishes before the second seed starts: a study stopped early has whole seeds.
 # Writes OUTDIR/study.prm (includes prm/paper_study.prm, relative to the repository root, and sets
 # Number of particles = N and Output directory = OUTDIR), runs `softpack sweep` on it (20 runs,
 # Sweep/Parallel runs of paper_study.prm at a time) and then scripts/plot_study.py OUTDIR
@@ -15,11 +18,16 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 N="${1:-1000}"
 OUTDIR="${2:-doc/study/N${N}}"
+SEEDS="${3:-}"
 SOFTPACK="${SOFTPACK:-$root/build/softpack}"
 PYTHON="${PYTHON:-/usr/bin/python3}"
 
 if ! [[ "$N" =~ ^[0-9]+$ ]] || [ "$N" -lt 2 ]; then
   echo "run_study.sh: N must be a whole number >= 2 (got '$N')" >&2
+  exit 2
+fi
+if [ -n "$SEEDS" ] && ! [[ "$SEEDS" =~ ^[0-9]+(,[0-9]+)*$ ]]; then
+  echo "run_study.sh: SEEDS must be whole numbers separated by commas, e.g. 1,2,3 (got '$SEEDS')" >&2
   exit 2
 fi
 if [ ! -x "$SOFTPACK" ]; then
@@ -41,6 +49,15 @@ subsection Particles
   set Number of particles = $N
 end
 PRM
+if [ -n "$SEEDS" ]; then
+  # The paper's entries as prm/paper_study.prm lists them, after the seeds.
+  entries="$(sed -n 's/^ *set Entries *= *//p' prm/paper_study.prm)"
+  cat >> "$prm.new" <<PRM
+subsection Sweep
+  set Entries = Particles/Seed: ${SEEDS//,/, }; $entries
+end
+PRM
+fi
 # Keep an identical file untouched (the sweep refuses finished runs with other parameters anyway).
 if [ -f "$prm" ] && cmp -s "$prm" "$prm.new"; then rm "$prm.new"; else mv "$prm.new" "$prm"; fi
 
