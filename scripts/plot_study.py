@@ -13,7 +13,12 @@ includes, with its seeds if it sweeps Particles/Seed, else the paper's 5 x 4) or
 stdout and in trends.json; the figures show what exists. N (n_particles) is in every title.
 Markers are per mu; in the all-run scatters the colour is kappa.
 
-  fig03  (a) phi(kappa), (b) z(kappa) per mu, dashed least-squares lines      sweep.csv
+  fig02  the packing of the highest kappa at the lowest mu (the paper's kappa = 0.4, mu = 0.01;
+         first seed): every body filled by its pressure p = -tr(sigma_p)/2 over sigma_0 (Love's
+         sum over its contacts, sum (x_c - x_p).f_c / (2 A_p)), soft bodies drawn from their
+         deformed FE boundary nodes, and a close-up of the centre            final.h5
+  fig03  (a) phi(kappa), (b) z(kappa) per mu, dashed least-squares lines, with the hard-disc
+         literature values the paper quotes at kappa = 0, mu -> 0 (phi_RCP = 0.842, z = 4)  sweep.csv
   fig04  (a) phi vs z, (b) dphi vs dz against the mu = 10 run of the same kappa  sweep.csv
   fig05  mean sphericity O(kappa > 0), error bars: its std over the soft bodies  sweep.csv
   fig07  close-ups (central window of ~250 particles) for the lowest and highest kappa > 0 at
@@ -49,7 +54,7 @@ per seed and given as the mean and standard error over seeds (`slope_se`, ... in
 `per_seed` holds the fits), PDFs and joint PDFs pool the seeds' cells and quadrons, P(n) is the
 mean over seeds, and fig07 draws the first seed. One seed per point: as before, *_se null.
 
-Needs Debian's python3 (numpy, matplotlib; h5py for fig07 from final.h5).
+Needs Debian's python3 (numpy, matplotlib; h5py for fig02 and fig07 from final.h5).
 """
 import argparse
 import csv
@@ -151,6 +156,12 @@ def expected_grid(study_dir):
         if kap or mu:
             return kap or [], mu or [], name, seeds
     return PAPER_KAPPA, PAPER_MU, None, None
+
+
+# Frictionless hard discs jam at random close packing, phi_RCP ~ 0.842 with z = 4 (the values the
+# paper quotes, from Desmond & Weeks 2009, Vagberg et al. 2016, Azema et al. 2018, van der Meer
+# et al. 2024); frictional discs as mu -> inf approach the isostatic z = d + 1 = 3.
+RCP_PHI = 0.842
 
 
 def load_study(study_dir):
@@ -425,6 +436,94 @@ class Study:
         legend(ax, fontsize=7)
         return fits
 
+    # fig02 ---------------------------------------------------------------------------------
+    def fig02(self):
+        import h5py
+        ks, ms = [k for k in self.kappas if k > 0] or self.kappas, self.mus
+        want_k, want_mu = (0.4 if 0.4 in ks else max(ks)), (0.01 if 0.01 in ms else min(ms))
+        cands = sorted((r for r in self.all_runs if r["kappa"] == want_k and r["mu"] == want_mu
+                        and os.path.exists(os.path.join(r["dir"], "final.h5"))),
+                       key=lambda r: (r["seed"] is None, r["seed"] or 0))
+        if not cands:
+            self.notes["fig02"] = f"not drawn: no final.h5 for kappa = {want_k:g}, mu = {want_mu:g}"
+            return
+        r = cands[0]
+        with h5py.File(os.path.join(r["dir"], "final.h5"), "r") as f:
+            def ds(g, n):
+                return f[g][n][: f[g].attrs[n + "_size"]]
+
+            dom = f["domain"][:]
+            x, y, rad, soft, area = (ds("bodies", k) for k in ("x", "y", "radius", "soft", "area"))
+            ci, cj, cx, cy, fx, fy = (ds("contacts", k) for k in ("i", "j", "x", "y", "fx", "fy"))
+            nodes = (ds("soft_nodes", "body"), ds("soft_nodes", "x"), ds("soft_nodes", "y"),
+                     ds("soft_nodes", "boundary")) if "soft_nodes" in f else None
+        sigma0 = self.value(r, "confining_pressure")
+        if not (isinstance(sigma0, float) and sigma0 > 0):
+            sigma0 = 0.5 * (self.value(r, "stress_xx") + self.value(r, "stress_yy"))
+        # Love's particle stress, compression positive: the force on j is +f (f by i on j), on i -f.
+        n = len(x)
+        work = np.zeros(n)
+        for a, b, px, py, gx, gy in zip(ci, cj, cx, cy, fx, fy):
+            work[a] -= (px - x[a]) * (-gx) + (py - y[a]) * (-gy)
+            if b >= 0:
+                work[b] -= (px - x[b]) * gx + (py - y[b]) * gy
+        pressure = work / (2 * area) / sigma0
+        vmax = float(np.percentile(pressure[pressure > 0], 99)) if (pressure > 0).any() else 1.0
+        cmap, norm = plt.get_cmap("viridis"), matplotlib.colors.Normalize(0, vmax)
+        polys = {}
+        if nodes is not None:
+            body, nx, ny, boundary = nodes
+            for b in np.unique(body):
+                idx = np.nonzero(body == b)[0]
+                polys[int(b)] = np.column_stack([nx[idx[boundary]], ny[idx[boundary]]])
+        L = min(dom[1] - dom[0], dom[3] - dom[2])
+        side = L * math.sqrt(min(1.0, 120.0 / n))  # the close-up: about 120 bodies
+        cxm, cym = 0.5 * (dom[0] + dom[1]), 0.5 * (dom[2] + dom[3])
+        fig, axs = plt.subplots(1, 2, figsize=(11, 5.6), gridspec_kw={"width_ratios": [1, 1]})
+        for ax, zoom in zip(axs, (False, True)):
+            colour = [cmap(norm(p)) if p > 0 else (1, 1, 1, 1) for p in pressure]
+            hard = [k for k in range(n) if not soft[k]]
+            ax.add_collection(PatchCollection([Circle((x[k], y[k]), rad[k]) for k in hard],
+                                              facecolor=[colour[k] for k in hard], edgecolor="0.25",
+                                              lw=0.4 if zoom else 0.1))
+            sk = [k for k in range(n) if soft[k] and k in polys]
+            ax.add_collection(PolyCollection([polys[k] for k in sk], facecolors=[colour[k] for k in sk],
+                                             edgecolors="darkred", lw=1.0 if zoom else 0.3))
+            ax.plot([dom[0], dom[1], dom[1], dom[0], dom[0]], [dom[2], dom[2], dom[3], dom[3], dom[2]], "k-", lw=1)
+            ax.set_aspect("equal")
+            ax.set_xticks([])
+            ax.set_yticks([])
+            if zoom:
+                ax.set_xlim(cxm - side / 2, cxm + side / 2)
+                ax.set_ylim(cym - side / 2, cym + side / 2)
+                ax.set_title("close-up of the centre (about 120 bodies)", fontsize=9)
+            else:
+                pad = 0.01 * L
+                ax.set_xlim(dom[0] - pad, dom[1] + pad)
+                ax.set_ylim(dom[2] - pad, dom[3] + pad)
+                ax.add_patch(matplotlib.patches.Rectangle((cxm - side / 2, cym - side / 2), side, side, fill=False,
+                                                          ec="red", lw=1))
+                ax.set_title(f"κ = {r['kappa']:g}, μ = {r['mu']:g}"
+                             + (f", seed {r['seed']:g}" if r["seed"] is not None else "")
+                             + f": φ = {self.value(r, 'phi'):.4f}, z̄ = {self.value(r, 'z'):.3f}", fontsize=9)
+        sm = plt.cm.ScalarMappable(cmap=cmap, norm=norm)
+        fig.subplots_adjust(left=0.01, right=0.9, top=0.88, bottom=0.02, wspace=0.04)
+        cb = fig.colorbar(sm, cax=fig.add_axes([0.915, 0.15, 0.015, 0.65]))
+        cb.set_label("body pressure p / σ₀ (white: no load-bearing contact)")
+        fig.suptitle(f"Fig. 2: a jammed packing, bodies coloured by their pressure; soft bodies (red outline) "
+                     f"drawn from their FE boundary nodes  ({self.N_text})", fontsize=10)
+        for ext in ("png", "pdf"):
+            fig.savefig(os.path.join(self.out, f"fig02_packing.{ext}"), dpi=170)
+        plt.close(fig)
+        self.written.append("fig02_packing")
+        # Love: the bodies' stresses sum to the box's, so sum A_p p_p / A_box is the mean wall
+        # stress (a check of the sum above: 1 to the force balance of the jammed state).
+        box_area = (dom[1] - dom[0]) * (dom[3] - dom[2])
+        mean_wall = 0.5 * (self.value(r, "wall_stress_xx") + self.value(r, "wall_stress_yy"))
+        self.trends["fig02"] = {"run": r["run"], "mean_body_pressure_over_sigma0": float(np.mean(pressure)),
+                                "love_sum_over_mean_wall_stress": float(np.sum(area * pressure) * sigma0 / box_area / mean_wall),
+                                "colour_scale_max": vmax}
+
     # fig03 ---------------------------------------------------------------------------------
     def fig03(self):
         fig, axs = plt.subplots(1, 2, figsize=(8, 3.4))
@@ -434,9 +533,17 @@ class Study:
         fz = self.per_mu_vs_kappa(axs[1], "z", fit=True)
         axs[1].set_ylabel("z̄ (rattler-free)")
         axs[1].set_title("(b)", loc="left", fontsize=9)
+        # The hard-disc values the paper quotes at kappa = 0 for mu -> 0 (random close packing of
+        # frictionless discs, isostatic z = 4) and the frictional isostatic limit z = 3 (mu -> inf).
+        for ax, vals in ((axs[0], [(RCP_PHI, "φ_RCP ≈ 0.842 (μ → 0)")]),
+                         (axs[1], [(4.0, "z_iso = 4 (μ → 0)"), (3.0, "z_iso = 3 (μ → ∞)")])):
+            for v, label in vals:
+                ax.plot([0], [v], marker="*", ms=11, color="k", ls="none", zorder=5, label=label)
+            legend(ax, fontsize=7)
         self.trends["phi_vs_kappa"] = self.slope_summary(fp)
         self.trends["z_vs_kappa"] = self.slope_summary(fz)
-        self.save(fig, "fig03_phi_z_vs_kappa", "Fig. 3: φ(κ), z̄(κ); dashed: least-squares lines")
+        self.save(fig, "fig03_phi_z_vs_kappa", "Fig. 3: φ(κ), z̄(κ); dashed: least-squares lines; "
+                  "★: hard-disc literature values")
 
     @staticmethod
     def slope_summary(fits):
@@ -1143,7 +1250,7 @@ class Study:
 
     def run(self):
         os.makedirs(self.out, exist_ok=True)
-        for name in ("fig03", "fig04", "fig05", "fig07", "fig08", "fig09", "fig10", "fig11", "fig12",
+        for name in ("fig02", "fig03", "fig04", "fig05", "fig07", "fig08", "fig09", "fig10", "fig11", "fig12",
                      "fig13", "fig14", "fig15", "fig16", "fig17", "fig18"):
             try:
                 getattr(self, name)()
