@@ -1,9 +1,11 @@
 // Soft-body force kernel throughput: internal forces of 2000 bodies with a random
-// homogeneous-plus-noise deformation, timed over repeated evaluations, for the default template
-// (Q2, 2 refinements, 337 nodes) and the mixture template (Q2, 1 refinement, 89 nodes): the
+// homogeneous-plus-noise deformation, timed over repeated evaluations, for the single grain's
+// template (Q2, 2 refinements, 337 nodes), the former mixture template (Q2, 1 refinement, 89
+// nodes) and the packing default (Q2, 0 refinements + 2 boundary refinements: 89 free nodes, 24
+// of the 113 cell nodes hanging, which the batched kernel evaluates on expanded copies): the
 // original scalar kernel (SoftBodies::internal_forces_scalar, one thread) against the batched
 // one (SoftBodies::internal_forces) on 1 and 2 threads and with each instruction set the CPU
-// runs. Each time is the best of `trials`. Prints one JSON line per case, then a table.
+// runs. Each time is the best of `trials`, per free (stored) node. Prints one JSON line per case.
 // Build: cmake --build build --target soft_force_kernel
 // Run:   build/bench/soft_force_kernel [bodies] [repeats] [trials]
 #include <softpack/base/parallel.h>
@@ -37,6 +39,7 @@ namespace
     std::size_t         worst;
     kernel(bodies, fx, fy, worst); // warm-up
     double best = 1e300;
+    check       = 0;
     for (int t = 0; t < trials; ++t)
       {
         const auto start = std::chrono::steady_clock::now();
@@ -63,9 +66,13 @@ int main(int argc, char **argv)
   std::printf(" (default %s)\n", soft_kernel::name(soft_kernel::current()));
   const auto default_isa = soft_kernel::current();
 
-  for (const unsigned int refinements : {2u, 1u})
+  const struct
+  {
+    unsigned int refinements, boundary_refinements;
+  } meshes[] = {{2, 0}, {1, 0}, {0, 2}};
+  for (const auto mesh : meshes)
     {
-      const SoftBodyTemplate shape(refinements, 2);
+      const SoftBodyTemplate shape(mesh.refinements, 2, mesh.boundary_refinements);
       SoftBodies             bodies(shape, law, 2500);
       std::mt19937           rng(1);
       std::uniform_real_distribution<double> u(-1, 1);
@@ -113,9 +120,11 @@ int main(int argc, char **argv)
       soft_kernel::use(default_isa);
       parallel::set_thread_limit(1);
       for (const auto &c : cases)
-        std::printf("{\"nodes_per_body\": %zu, \"cells_per_body\": %zu, \"bodies\": %zu, \"kernel\": \"%s\", "
+        std::printf("{\"refinements\": %u, \"boundary_refinements\": %u, \"nodes_per_body\": %zu, "
+                    "\"hanging_nodes_per_body\": %zu, \"cells_per_body\": %zu, \"bodies\": %zu, \"kernel\": \"%s\", "
                     "\"threads\": %u, \"microseconds_per_node_step\": %.5f, \"speed-up\": %.2f}\n",
-                    shape.n_nodes(), shape.n_cells(), n_bodies, c.kernel.c_str(), c.threads, c.us_per_node_step,
+                    mesh.refinements, mesh.boundary_refinements, shape.n_nodes(), shape.n_hanging_nodes(),
+                    shape.n_cells(), n_bodies, c.kernel.c_str(), c.threads, c.us_per_node_step,
                     cases[0].us_per_node_step / c.us_per_node_step);
       std::printf("# %zu nodes: max |f_new - f_old| / max |f_old| = %.2e; min J old %.9f new %.9f (bodies %zu, %zu)\n",
                   shape.n_nodes(), diff / scale, old_check, check, wo, wn);
