@@ -15,10 +15,13 @@ Resumable: a run with a summary.json and an analysis.json is not run again; a ki
 from its checkpoint. Runs RUNS at a time, one thread each.
 Usage: bench/packing_convergence.py [--runs 2] [--seeds 3] [--mus 0.1,10] [--only q2_r0_b2,...] [--report]
 """
-import argparse, json, os, subprocess, time
+import argparse, os, sys
 from concurrent.futures import ThreadPoolExecutor
 
-root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import seed_runs  # noqa: E402
+
+root = seed_runs.ROOT
 ap = argparse.ArgumentParser()
 ap.add_argument("--runs", type=int, default=2)
 ap.add_argument("--seeds", type=int, default=3)
@@ -35,6 +38,8 @@ n = 1000
 scenes = [(args.kappa, float(m)) for m in args.mus.split(",")]
 work = os.path.join(root, "bench", "results", "tmp", "packing_convergence")
 legacy = os.path.join(root, "bench", "results", "tmp", "protocol_seed_spread")
+csv_path = os.path.join(root, "bench", "results", "packing_convergence.csv")
+key_cols = ["resolution", "kappa", "mu", "seed"]
 measures = [("phi", "summary", "phi"), ("z", "summary", "z"), ("eta", "summary", "eta"),
             ("O_mean", "summary", "mean_sphericity"), ("O_sd", "summary", "std_sphericity"),
             ("n", "analysis", "mean_cell_order"), ("alpha", "analysis", "gamma_alpha"),
@@ -45,39 +50,28 @@ def run_dir(res, kappa, mu, seed):
     return os.path.join(work, f"N{n}_kappa{kappa}_mu{mu}_seed{seed}_{res}")
 
 
-def done(d):
-    return all(os.path.exists(os.path.join(d, f)) for f in ("summary.json", "analysis.json"))
-
-
 def existing_dir(res, kappa, mu, seed):
     d = run_dir(res, kappa, mu, seed)
-    if not done(d) and res == "q2_r1_b0":
+    if not seed_runs.finished(d) and res == "q2_r1_b0":
         old = os.path.join(legacy, f"N{n}_kappa{kappa}_mu{mu}_seed{seed}_0.4")
-        if done(old):
+        if seed_runs.finished(old):
             return old
     return d
 
 
 def run(job):
     res, kappa, mu, seed = job
-    if done(existing_dir(*job)):
+    if seed_runs.finished(existing_dir(*job)):
         return job, 0.0
-    d = run_dir(*job)
-    os.makedirs(d, exist_ok=True)
     degree, refinements, cuts = resolutions[res]
-    prm = d + ".prm"
-    with open(prm, "w") as f:
-        f.write(f"include {root}/prm/isotropic_compression.prm\nset Output directory = {d}\n"
-                f"set Number of threads = 1\nsubsection Particles\n  set Number of particles = {n}\n"
-                f"  set Soft fraction = {kappa}\n  set Seed = {seed}\nend\nsubsection Contact\n"
-                f"  set Friction coefficient = {mu}\nend\nsubsection Soft bodies\n"
-                f"  set Element degree = {degree}\n  set Refinements = {refinements}\n"
-                f"  set Boundary refinements = {cuts}\nend\n"
-                f"subsection Output\n  set Progress interval = 60\nend\n")
-    t0 = time.time()
-    with open(d + ".log", "a") as log:
-        subprocess.run([args.softpack, "run", prm], stdout=log, stderr=subprocess.STDOUT, check=False)
-    return job, time.time() - t0
+    prm = (f"include {root}/prm/isotropic_compression.prm\nset Output directory = {{OUTPUT}}\n"
+           f"set Number of threads = 1\nsubsection Particles\n  set Number of particles = {n}\n"
+           f"  set Soft fraction = {kappa}\n  set Seed = {seed}\nend\nsubsection Contact\n"
+           f"  set Friction coefficient = {mu}\nend\nsubsection Soft bodies\n"
+           f"  set Element degree = {degree}\n  set Refinements = {refinements}\n"
+           f"  set Boundary refinements = {cuts}\nend\n"
+           f"subsection Output\n  set Progress interval = 60\nend\n")
+    return job, seed_runs.run_softpack(args.softpack, run_dir(*job), prm)
 
 
 jobs = [(r, k, m, s) for s in range(1, args.seeds + 1) for r in resolutions for (k, m) in scenes
@@ -86,39 +80,28 @@ with ThreadPoolExecutor(args.runs) as ex:
     for (r, k, m, s), sec in ex.map(run, jobs):
         print(f"{r} kappa {k} mu {m} seed {s}: {sec:.0f} s", flush=True)
 
-rows = []
+fresh = []
 for r in resolutions:
     for (k, m) in scenes:
         for s in range(1, args.seeds + 1):
-            d = existing_dir(r, k, m, s)
-            try:
-                summ = json.load(open(os.path.join(d, "summary.json")))
-                ana = json.load(open(os.path.join(d, "analysis.json")))
-            except (OSError, ValueError):
+            got = seed_runs.measured(existing_dir(r, k, m, s), measures)
+            if got is None:
                 continue
-            src = {"summary": summ, "analysis": ana}
-            row = {"resolution": r, "nodes": summ["soft_nodes_per_body"], "kappa": k, "mu": m, "seed": s,
-                   "jammed": summ["jammed"], "steps": summ["steps"], "wall_seconds": summ["wall_seconds"],
-                   "ms_per_step": 1e3 * summ["wall_seconds"] / summ["steps"]}
-            for name, where, key in measures:
-                row[name] = src[where][key]
-            rows.append(row)
-
-os.makedirs(os.path.join(root, "bench", "results"), exist_ok=True)
+            summ, values = got
+            fresh.append({"resolution": r, "nodes": summ["soft_nodes_per_body"], "kappa": k, "mu": m, "seed": s,
+                          "jammed": summ["jammed"], "steps": summ["steps"], "wall_seconds": summ["wall_seconds"],
+                          "ms_per_step": 1e3 * summ["wall_seconds"] / summ["steps"], **values})
+# Runs whose directories are gone (a new checkout) keep their committed rows.
+rows = seed_runs.merge_rows(fresh, csv_path, key_cols)
 cols = ["resolution", "nodes", "kappa", "mu", "seed", "jammed", "steps", "wall_seconds", "ms_per_step"] + \
        [x[0] for x in measures]
-with open(os.path.join(root, "bench", "results", "packing_convergence.csv"), "w") as f:
-    f.write(",".join(cols) + "\n")
-    for row in rows:
-        f.write(",".join(str(row[c]) for c in cols) + "\n")
+seed_runs.write_csv(csv_path, cols, rows)
 
-machine = subprocess.run("grep -m1 'model name' /proc/cpuinfo | cut -d: -f2", shell=True,
-                         capture_output=True, text=True).stdout.strip() + f", {os.cpu_count()} cores"
 present = [r for r in resolutions if any(x["resolution"] == r for x in rows)]
 lines = [f"N = {n}, kappa = {args.kappa}; each cell: mean [min, max] over the seeds there are (their number in "
          f"brackets after the resolution), then whether that mean lies within the seed range of the finest "
-         f"resolution with runs in that scene (yes/**no**). Machine: {machine}, {args.runs} runs at a time, "
-         f"one thread each, beside other work (wall times are indicative).", ""]
+         f"resolution with runs in that scene (yes/**no**). Machine: {seed_runs.machine(args.runs)}, "
+         f"beside other work (wall times are indicative).", ""]
 for (k, m) in scenes:
     group = {r: [x for x in rows if x["resolution"] == r and x["kappa"] == k and x["mu"] == m] for r in present}
     here = [r for r in present if group[r]]
@@ -126,25 +109,21 @@ for (k, m) in scenes:
         continue
     finest = here[-1]
     lines += [f"mu = {m}:", "",
-              "| measure | " + " | ".join(f"{r} ({group[r][0]['nodes']} nodes, {len(group[r])})" for r in here) + " |",
-              "|---|" + "---|" * len(here)]
-    lo_hi = {}
+              "| measure | " + " | ".join(f"{r} ({int(group[r][0]['nodes'])} nodes, {len(group[r])})" for r in here)
+              + " |", "|---|" + "---|" * len(here)]
     for name in ["steps", "wall_seconds", "ms_per_step"] + [x[0] for x in measures]:
         v0 = [x[name] for x in group[finest]]
         lo, hi = min(v0), max(v0)
         cells = []
         for r in here:
             v = [x[name] for x in group[r]]
-            mean = sum(v) / len(v)
-            if name in ("steps", "wall_seconds"):
-                cells.append(f"{mean:.0f} [{min(v):.0f}, {max(v):.0f}]")
-            elif name == "ms_per_step":
-                cells.append(f"{mean:.2f}")
-            else:
-                cell = f"{mean:.4f} [{min(v):.4f}, {max(v):.4f}]"
-                if r != finest:
-                    cell += " yes" if lo <= mean <= hi else " **no**"
-                cells.append(cell)
+            if name == "ms_per_step":
+                cells.append(f"{sum(v) / len(v):.2f}")
+                continue
+            mean, cell = seed_runs.spread(v, name)
+            if r != finest and name not in ("steps", "wall_seconds"):
+                cell += " yes" if lo <= mean <= hi else " **no**"
+            cells.append(cell)
         lines.append(f"| {name} | " + " | ".join(cells) + " |")
     lines.append("")
 with open(os.path.join(root, "bench", "results", "packing_convergence.md"), "w") as f:

@@ -11,10 +11,13 @@ spread (min..max) of each protocol, and whether each mean lies within softpack 0
 Resumable: a run with a summary.json is not run again. Runs RUNS at a time, one thread each.
 Usage: bench/protocol_seed_spread.py [--runs 2] [--n 1000] [--seeds 3] [--only 0.4,loose,fire,new] [--kappa K] [--report]
 """
-import argparse, json, os, subprocess, sys, time
+import argparse, os, sys
 from concurrent.futures import ThreadPoolExecutor
 
-root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import seed_runs  # noqa: E402
+
+root = seed_runs.ROOT
 ap = argparse.ArgumentParser()
 ap.add_argument("--runs", type=int, default=2)
 ap.add_argument("--n", type=int, default=1000)
@@ -33,6 +36,8 @@ protocols = {"0.4": "  set Loose strain rate = 0\n  set Relaxation = dynamics\n"
              "fire": "  set Loose strain rate = 0\n  set Relaxation = FIRE\n"}
 scenes = [(k, float(m)) for k in (0.0, 0.4) for m in args.mus.split(",")]
 work = os.path.join(root, "bench", "results", "tmp", "protocol_seed_spread")
+csv_path = os.path.join(root, "bench", "results", "protocol_seed_spread.csv")
+key_cols = ["protocol", "kappa", "mu", "seed"]
 measures = [("phi", "summary", "phi"), ("z", "summary", "z"), ("eta", "summary", "eta"),
             ("n", "analysis", "mean_cell_order"), ("alpha", "analysis", "gamma_alpha"),
             ("m", "analysis", "weibull_m"), ("S", "analysis", "coaxiality_S")]
@@ -44,21 +49,12 @@ def run_dir(proto, kappa, mu, seed):
 
 def run(job):
     proto, kappa, mu, seed = job
-    d = run_dir(proto, kappa, mu, seed)
-    if os.path.exists(os.path.join(d, "summary.json")) and os.path.exists(os.path.join(d, "analysis.json")):
-        return job, 0.0
-    os.makedirs(d, exist_ok=True)
-    prm = d + ".prm"
-    with open(prm, "w") as f:
-        f.write(f"include {root}/prm/isotropic_compression.prm\nset Output directory = {d}\n"
-                f"set Number of threads = 1\nsubsection Particles\n  set Number of particles = {args.n}\n"
-                f"  set Soft fraction = {kappa}\n  set Seed = {seed}\nend\nsubsection Contact\n"
-                f"  set Friction coefficient = {mu}\nend\nsubsection Compression\n{protocols[proto]}end\n"
-                f"subsection Output\n  set Progress interval = 60\nend\n")
-    t0 = time.time()
-    with open(d + ".log", "a") as log:
-        subprocess.run([args.softpack, "run", prm], stdout=log, stderr=subprocess.STDOUT, check=False)
-    return job, time.time() - t0
+    prm = (f"include {root}/prm/isotropic_compression.prm\nset Output directory = {{OUTPUT}}\n"
+           f"set Number of threads = 1\nsubsection Particles\n  set Number of particles = {args.n}\n"
+           f"  set Soft fraction = {kappa}\n  set Seed = {seed}\nend\nsubsection Contact\n"
+           f"  set Friction coefficient = {mu}\nend\nsubsection Compression\n{protocols[proto]}end\n"
+           f"subsection Output\n  set Progress interval = 60\nend\n")
+    return job, seed_runs.run_softpack(args.softpack, run_dir(*job), prm)
 
 
 jobs = [(p, k, m, s) for p in protocols for (k, m) in scenes for s in range(1, args.seeds + 1)
@@ -69,41 +65,31 @@ with ThreadPoolExecutor(args.runs) as ex:
     for (p, k, m, s), sec in ex.map(run, jobs):
         print(f"{p:4s} kappa {k} mu {m} seed {s}: {sec:.0f} s", flush=True)
 
-rows = []
+fresh = []
 for p in protocols:
     for (k, m) in scenes:
         for s in range(1, args.seeds + 1):
-            d = run_dir(p, k, m, s)
-            try:
-                summ = json.load(open(os.path.join(d, "summary.json")))
-                ana = json.load(open(os.path.join(d, "analysis.json")))
-            except (OSError, ValueError):
+            got = seed_runs.measured(run_dir(p, k, m, s), measures)
+            if got is None:
                 continue
-            src = {"summary": summ, "analysis": ana}
-            row = {"protocol": p, "kappa": k, "mu": m, "seed": s, "jammed": summ["jammed"],
-                   "steps": summ["steps"], "wall_seconds": summ["wall_seconds"]}
-            for name, where, key in measures:
-                row[name] = src[where][key]
-            rows.append(row)
-
-os.makedirs(os.path.join(root, "bench", "results"), exist_ok=True)
+            summ, values = got
+            fresh.append({"protocol": p, "kappa": k, "mu": m, "seed": s, "jammed": summ["jammed"],
+                          "steps": summ["steps"], "wall_seconds": summ["wall_seconds"], **values})
+# Runs whose directories are gone (a new checkout) keep their committed rows.
+rows = seed_runs.merge_rows(fresh, csv_path, key_cols)
 cols = ["protocol", "kappa", "mu", "seed", "jammed", "steps", "wall_seconds"] + [m[0] for m in measures]
-with open(os.path.join(root, "bench", "results", "protocol_seed_spread.csv"), "w") as f:
-    f.write(",".join(cols) + "\n")
-    for r in rows:
-        f.write(",".join(str(r[c]) for c in cols) + "\n")
+seed_runs.write_csv(csv_path, cols, rows)
 
-machine = subprocess.run("grep -m1 'model name' /proc/cpuinfo | cut -d: -f2", shell=True,
-                         capture_output=True, text=True).stdout.strip() + f", {os.cpu_count()} cores"
 present = [p for p in protocols if any(r["protocol"] == p for r in rows)]
 others = [p for p in present if p != "0.4"]
 lines = [f"N = {args.n}, seeds 1..{args.seeds}; each cell: mean [min, max] over the seeds, then whether "
          f"that mean lies within softpack 0.4's seed range (yes/**no**). Protocols: 0.4 = softpack 0.4 "
          f"(Loose strain rate = 0, Relaxation = dynamics); loose = the loose stage alone; fire = FIRE alone; "
-         f"new = both (today's defaults). Machine: {machine}, {args.runs} runs at a time, one thread each.", "",
+         f"new = both (today's defaults). Machine: {seed_runs.machine(args.runs)}.", "",
          "| kappa | mu | measure | " + " | ".join(present) + " |", "|---|---|---|" + "---|" * len(present)]
 tally = {p: [0, 0] for p in others}
-for (k, m) in scenes:
+# Every scene with runs (also those of an earlier call with other --mus), in order.
+for (k, m) in sorted(set(scenes) | {(r["kappa"], r["mu"]) for r in rows}):
     group = {p: [r for r in rows if r["protocol"] == p and r["kappa"] == k and r["mu"] == m] for p in present}
     if not group.get("0.4"):
         continue
@@ -116,12 +102,8 @@ for (k, m) in scenes:
             if not v:
                 cells.append("")
                 continue
-            mean = sum(v) / len(v)
-            if name in ("steps", "wall_seconds"):
-                cells.append(f"{mean:.0f} [{min(v):.0f}, {max(v):.0f}]")
-                continue
-            cell = f"{mean:.4f} [{min(v):.4f}, {max(v):.4f}]"
-            if p != "0.4":
+            mean, cell = seed_runs.spread(v, name)
+            if p != "0.4" and name not in ("steps", "wall_seconds"):
                 inside = lo <= mean <= hi
                 tally[p][0] += inside
                 tally[p][1] += 1
