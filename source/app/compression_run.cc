@@ -4,6 +4,7 @@
 // (stepping, servo, checks, records, checkpoints); the scene (hard discs or a mixture) only hands
 // the run a PackingSolver, and the run writes the outputs (SPEC §8).
 #include <softpack/app/compression_run.h>
+#include <softpack/app/jamming_eta.h>
 #include <softpack/app/loading_protocol.h>
 #include <softpack/base/parameters.h>
 #include <softpack/dynamics/fire_relaxation.h>
@@ -19,57 +20,6 @@ namespace softpack
 {
   namespace
   {
-    // The estimated wall seconds left. While compressing: the strain still to go, at the loose
-    // rate to where the loose stage ends and at the largest rate from there to the expected
-    // jamming fraction; once σ/σ₀ is near 1: the decay of the kinetic energy towards its threshold
-    // at the rate seen since the last line.
-    class EtaEstimate
-    {
-    public:
-      // φ at σ₀ = 1 MPa of this repository's runs, nearly linear in κ, ±0.02 with μ (hard discs
-      // 0.814 at μ = 0.1 and 0.783 at μ = 10, κ = 0.2 0.867 at μ = 0.1, κ = 0.4 0.865 at μ = 10;
-      // doc/validation.md); the loose stage ends about 0.06 below it.
-      explicit EtaEstimate(const double soft_fraction)
-        : phi_jammed(std::min(0.95, 0.80 + 0.2 * soft_fraction))
-        , phi_loose_end(phi_jammed - 0.06)
-      {}
-
-      double seconds(const bool stress_control, const bool loose, const double pressure_over_sigma0,
-                     const double phi, const double loose_rate, const double max_rate, const double dt,
-                     const double steps_per_second, const unsigned long steps_left, const double elapsed,
-                     const JammingCriterion::State &jam)
-      {
-        double eta = -1;
-        const auto strain = [](const double from, const double to) { return std::max(0.0, 0.5 * std::log(to / from)); };
-        if (!stress_control)
-          eta = steps_left / steps_per_second;
-        else if (loose)
-          eta = (strain(phi, phi_loose_end) / loose_rate + strain(std::max(phi, phi_loose_end), phi_jammed) / max_rate) /
-                dt / steps_per_second;
-        else if (pressure_over_sigma0 < 0.5 && phi < phi_jammed)
-          {
-            // The servo runs below ε̇₀ once contacts carry load: the rate φ grew at since the last
-            // line, where it is known, else ε̇₀.
-            eta = strain(phi, phi_jammed) / max_rate / dt / steps_per_second;
-            if (phi_last > 0 && phi > phi_last && elapsed > wall_last)
-              eta = std::max(eta, std::log(phi_jammed / phi) / (std::log(phi / phi_last) / (elapsed - wall_last)));
-          }
-        else if (ke_last > jam.kinetic_energy_per_particle && jam.kinetic_energy_threshold > 0)
-          {
-            const double rate = std::log(ke_last / jam.kinetic_energy_per_particle) / (elapsed - wall_last);
-            eta = std::max(0.0, std::log(jam.kinetic_energy_per_particle / jam.kinetic_energy_threshold) / rate);
-          }
-        ke_last   = jam.kinetic_energy_per_particle;
-        phi_last  = phi;
-        wall_last = elapsed;
-        return eta;
-      }
-
-    private:
-      const double phi_jammed, phi_loose_end;
-      double       ke_last = -1, phi_last = -1, wall_last = 0;
-    };
-
     /**
      * SPEC §2: the servo at σ₀ with the largest strain rate ε̇₀ (after a loose stage at its own
      * rate, if Compression/Loose strain rate > 0) until the jamming criterion holds at a check,
@@ -119,7 +69,7 @@ namespace softpack
       if (stress_control)
         r.skip_contact_free_stage(s.loose ? loose_servo : servo, !s.loose);
 
-      EtaEstimate eta(p.particles.soft_fraction);
+      JammingEta eta(p.particles.soft_fraction, p.contact.friction_coefficient, r.metrics().phi);
       while (s.step < last_step)
         {
           double rate_x = s.rate_x, rate_y = s.rate_y;
@@ -142,9 +92,10 @@ namespace softpack
               const double pressure = r.wall_pressure() / sigma0;
               const char  *stage    = !stress_control ? "fixed walls" : s.loose ? "loose" : s.relaxing ? "FIRE" : "loaded";
               const double steps_per_second = r.steps_per_second();
-              r.print_progress(stage, eta.seconds(stress_control, s.loose, pressure, r.metrics().phi,
-                                                  loose_servo.max_strain_rate, servo.max_strain_rate, dt,
-                                                  steps_per_second, last_step - s.step, r.elapsed_seconds(), jam));
+              r.print_progress(stage, eta.seconds({stress_control, s.loose, pressure, r.metrics().phi,
+                                                   loose_servo.max_strain_rate, servo.max_strain_rate, dt,
+                                                   steps_per_second, last_step - s.step, r.elapsed_seconds(),
+                                                   jam.kinetic_energy_per_particle, jam.kinetic_energy_threshold}));
             }
           if (s.loose && double(n_bodies_all - r.metrics().n_rattlers) >= p.compression.loose_load_bearing * n_bodies_all)
             {
