@@ -9,15 +9,61 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <sstream>
+#include <stdexcept>
 
 namespace softpack
 {
   namespace
   {
-    const std::string format_name    = "softpack-checkpoint";
-    constexpr int     format_version = 1;
+    const std::string format_name = "softpack-checkpoint";
+    // 2 (2026-12-21): a checksum of the contents; 1 had none and is still read, without the check.
+    constexpr int format_version = 2;
+
+    /**
+     * FNV-1a (64 bit) over every entry in the index's order: its name, then its values' bytes
+     * (native order: a checkpoint is resumed on the machine kind that wrote it). It catches what
+     * the file's structure cannot betray: a flipped byte in a position or a mass.
+     */
+    class Checksum
+    {
+    public:
+      void add(const void *data, const std::size_t n)
+      {
+        const auto *b = static_cast<const unsigned char *>(data);
+        for (std::size_t k = 0; k < n; ++k)
+          h = (h ^ b[k]) * 1099511628211ull;
+      }
+      void add(const std::string &text) { add(text.data(), text.size()); }
+      std::uint64_t value() const { return h; }
+
+    private:
+      std::uint64_t h = 14695981039346656037ull;
+    };
+
+    /** An integer attribute of the root read as @p memory_type, or @p absent where the file has none. */
+    template <typename T>
+    T read_integer_attribute(const hid_t file, const char *name, const hid_t memory_type, const T absent)
+    {
+      if (H5Aexists(file, name) <= 0)
+        return absent;
+      const hid_t a = H5Aopen(file, name, H5P_DEFAULT);
+      const hid_t t = a >= 0 ? H5Aget_type(a) : -1, space = a >= 0 ? H5Aget_space(a) : -1;
+      T           value{};
+      const bool  ok = t >= 0 && space >= 0 && H5Tget_class(t) == H5T_INTEGER &&
+                      H5Sget_simple_extent_npoints(space) == 1 && H5Aread(a, memory_type, &value) >= 0;
+      if (t >= 0)
+        H5Tclose(t);
+      if (space >= 0)
+        H5Sclose(space);
+      if (a >= 0)
+        H5Aclose(a);
+      if (!ok)
+        throw std::runtime_error(std::string("its '") + name + "' attribute is damaged");
+      return value;
+    }
 
     struct Failure
     {
@@ -117,22 +163,32 @@ namespace softpack
           H5Tclose(type);
 
           std::ostringstream index;
+          Checksum           sum;
           for (const auto &[name, values] : archive.real_arrays())
             {
               write_dataset(file, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, values.data(), values.size());
               index << "r " << name << '\n';
+              sum.add(name), sum.add(values.data(), values.size() * sizeof(double));
             }
           for (const auto &[name, values] : archive.integer_arrays())
             {
               write_dataset(file, name, H5T_STD_I64LE, H5T_NATIVE_INT64, values.data(), values.size());
               index << "i " << name << '\n';
+              sum.add(name), sum.add(values.data(), values.size() * sizeof(std::int64_t));
             }
           for (const auto &[name, text] : archive.text_arrays())
             {
               write_text(file, name, text);
               index << "t " << name << '\n';
+              sum.add(name), sum.add(text);
             }
           write_text(file, "index", index.str());
+          const std::uint64_t checksum = sum.value();
+          const hid_t         one      = H5Screate(H5S_SCALAR);
+          const hid_t         c        = H5Acreate2(file, "checksum", H5T_STD_U64LE, one, H5P_DEFAULT, H5P_DEFAULT);
+          require(c >= 0 && H5Awrite(c, H5T_NATIVE_UINT64, &checksum) >= 0, "cannot write the checksum");
+          H5Aclose(c);
+          H5Sclose(one);
         }
       catch (const Failure &f)
         {
@@ -179,13 +235,30 @@ namespace softpack
           H5Aclose(a);
         require(ok && format.c_str() == format_name, "its format is not '" + format_name + "'");
 
+        long long     version    = 1;
+        std::uint64_t stored_sum = 0;
+        try
+          {
+            version = read_integer_attribute<long long>(file, "version", H5T_NATIVE_LLONG, 1);
+            if (version >= 2)
+              stored_sum = read_integer_attribute<std::uint64_t>(file, "checksum", H5T_NATIVE_UINT64, 0);
+          }
+        catch (const std::runtime_error &e)
+          {
+            require(false, e.what());
+          }
+        require(version >= 2 ? H5Aexists(file, "checksum") > 0 : true, "it has no checksum");
+
+        // Entries in the index's order (the checksum's); a name in the archive's maps is sorted.
         std::istringstream index(read_text(file, "index"));
         std::string        line;
+        Checksum           sum;
         while (std::getline(index, line))
           {
             require(line.size() > 2 && line[1] == ' ', "its index is damaged");
             const std::string name = line.substr(2);
             require(!c.has(name), "its index names '" + name + "' twice");
+            sum.add(name);
             if (line[0] == 'r')
               {
                 const auto v = read_dataset<double>(file, name, H5T_NATIVE_DOUBLE, H5T_FLOAT);
@@ -193,15 +266,26 @@ namespace softpack
                 for (std::size_t k = 0; k < v.size(); ++k)
                   require(std::isfinite(v[k]), "the dataset '" + name + "' holds a value that is not finite (at " +
                                                  std::to_string(k) + ")");
+                sum.add(v.data(), v.size() * sizeof(double));
                 c.put(name, v);
               }
             else if (line[0] == 'i')
-              c.put_integers(name, read_dataset<std::int64_t>(file, name, H5T_NATIVE_INT64, H5T_INTEGER));
+              {
+                const auto v = read_dataset<std::int64_t>(file, name, H5T_NATIVE_INT64, H5T_INTEGER);
+                sum.add(v.data(), v.size() * sizeof(std::int64_t));
+                c.put_integers(name, v);
+              }
             else if (line[0] == 't')
-              c.put_text(name, read_text(file, name));
+              {
+                const std::string text = read_text(file, name);
+                sum.add(text);
+                c.put_text(name, text);
+              }
             else
               require(false, "its index is damaged");
           }
+        require(version < 2 || stored_sum == sum.value(),
+                "its checksum does not match its contents (the file is damaged)");
       }
     catch (const Failure &f)
       {

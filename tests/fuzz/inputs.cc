@@ -99,9 +99,10 @@ namespace
 
   /**
    * Runs softpack with @p args. @p may_stop: exit 3 with one line "softpack: run stopped: ..."
-   * is clean as well: a resumed run whose checkpoint has a wrong value (a position, a mass) that
-   * nothing in the file betrays runs into the instability check, which stops it and saves its last
-   * good state (the checkpoint has no checksum; doc/user-guide.md, "Checkpoints and resuming an interrupted run").
+   * is clean as well: a resumed run whose checkpoint has a wrong value that nothing in the file
+   * betrays runs into the instability check, which stops it and saves its last good state (since
+   * format version 2 the checksum refuses such a value first; a version-1 file has none:
+   * doc/user-guide.md, "Checkpoints and resuming an interrupted run").
    */
   /**
    * stderr without the lines AddressSanitizer adds under scripts/sanitize.sh: with

@@ -7,4 +7,6 @@ add_dependencies(kill_and_resume softpack)
 # Linked to the library (unused) so that the tests rerun whenever softpack's code changes.
 target_link_libraries(kill_and_resume softpack_lib)
 set(TEST_TARGET kill_and_resume)
+# The .cc tests here (checkpoint_checksum) are programs of their own, linked to the library.
+set(TEST_LIBRARIES softpack_lib)
 deal_ii_pickup_tests()
