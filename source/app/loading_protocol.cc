@@ -9,6 +9,7 @@
 #include <softpack/app/run_checkpoints.h>
 #include <softpack/app/scenes.h>
 #include <softpack/base/input_error.h>
+#include <softpack/base/mpi.h>
 #include <softpack/base/parallel.h>
 #include <softpack/base/parameters.h>
 #include <softpack/base/progress.h>
@@ -434,6 +435,7 @@ namespace softpack
     summary.add("critical_time_step", m.scene->critical_time_step);
     m.scene->add_details(summary);
     summary.add("n_threads", parallel::n_threads());
+    summary.add("n_ranks", mpi::n_ranks());
     summary.add("neighbour_list_builds", solver.n_list_builds());
     for (const auto &[part, seconds] : solver.timings())
       {

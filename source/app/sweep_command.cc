@@ -1,10 +1,14 @@
 // `softpack sweep FILE.prm`: a study. One run per combination of the values listed in
 // Sweep/Entries, each a child `softpack run` in its own directory, a few at a time; finished runs
 // are kept and skipped when the sweep is started again, and sweep.csv gathers every finished
-// run's summary.json and analysis.json into one table.
+// run's summary.json and analysis.json into one table. Under mpirun the ranks share the runs
+// (sweep_on_ranks): each rank keeps its own Parallel runs going, rank 0 hands out the next run and
+// alone writes sweep.csv, in the same order as a sweep without MPI.
 #include <softpack/app/commands.h>
 #include <softpack/app/run_checkpoints.h>
 #include <softpack/base/input_error.h>
+#include <softpack/base/mpi.h>
+#include <softpack/base/mpi_work_queue.h>
 #include <softpack/base/output_directory.h>
 #include <softpack/base/parameters.h>
 #include <softpack/io/json_writer.h>
@@ -17,12 +21,14 @@
 #include <algorithm>
 #include <chrono>
 #include <csignal>
+#include <ctime>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <thread>
@@ -197,7 +203,8 @@ namespace softpack
       return b;
     }
 
-    pid_t start_child(const Run &r)
+    // @p env: the child's environment (that of the sweep, less an MPI launcher's variables).
+    pid_t start_child(const Run &r, char *const *env)
     {
       const std::string exe = fs::read_symlink("/proc/self/exe").string();
       const std::string prm = r.directory + "/run.prm", log = r.directory + "/run.log";
@@ -211,98 +218,154 @@ namespace softpack
         argv.push_back(a.data());
       argv.push_back(nullptr);
       pid_t      pid = 0;
-      const int  rc  = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
+      const int  rc  = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), env);
       posix_spawn_file_actions_destroy(&actions);
       if (rc != 0)
         throw std::runtime_error("cannot start '" + exe + " run " + prm + "': " + std::strerror(rc));
       return pid;
     }
+
+    // The sweep as planned from its file: every run, its prm text, and which are still to do.
+    struct Plan
+    {
+      Parameters               base;
+      std::string              shown; // the file's name, for messages
+      std::vector<SweptEntry>  entries;
+      std::vector<Run>         runs;
+      std::vector<std::size_t> pending; // indices into runs, in order
+    };
+
+    // Every combination, the last entry fastest. Each run's share of @p cores goes into its prm
+    // when the file asks for all cores (Number of threads = 0).
+    Plan plan_runs(const std::string &prm_file, const unsigned int cores)
+    {
+      Plan plan{Parameters::read(prm_file), fs::path(prm_file).filename().string(), {}, {}, {}};
+      const Parameters &base    = plan.base;
+      const auto       &entries = plan.entries = parse_entries(base.sweep.entries, plan.shown);
+      const std::string root    = base.output_directory;
+      std::vector<std::size_t> index(entries.size(), 0);
+      for (bool more = true; more;)
+        {
+          Run                                              r;
+          std::vector<std::pair<std::string, std::string>> overrides;
+          for (std::size_t e = 0; e < entries.size(); ++e)
+            {
+              r.values.push_back(entries[e].values[index[e]]);
+              r.name += (e ? "/" : "") + entries[e].column + "=" + r.values.back();
+              overrides.emplace_back(entries[e].path, r.values.back());
+            }
+          r.directory = root + "/runs/" + r.name;
+          overrides.emplace_back("Output directory", r.directory);
+          overrides.emplace_back("Sweep/Entries", "");
+          // All cores (0) shared among the runs at once: each its share, at least one.
+          if (base.n_threads == 0)
+            overrides.emplace_back("Number of threads",
+                                   std::to_string(std::max(1u, cores / std::max(1u, base.sweep.parallel_runs))));
+          r.prm_text = Parameters::with_overrides(prm_file, overrides);
+          plan.runs.push_back(r);
+          more = false;
+          for (std::size_t e = entries.size(); e-- > 0;)
+            if (++index[e] < entries[e].values.size())
+              {
+                more = true;
+                break;
+              }
+            else
+              index[e] = 0;
+        }
+      return plan;
+    }
+
+    // Each run's prm checked before anything starts; then the runs not finished yet. A finished
+    // run is kept only if it was run with the same parameters.
+    void check_and_find_pending(Plan &plan)
+    {
+      const std::string &shown     = plan.shown;
+      const fs::path     check_dir = fs::temp_directory_path() / ("softpack-sweep-" + std::to_string(getpid()));
+      create_output_directory(check_dir.string());
+      for (const auto &r : plan.runs)
+        {
+          const std::string check = (check_dir / "run.prm").string();
+          std::ofstream(check) << r.prm_text;
+          try
+            {
+              Parameters::read(check);
+            }
+          catch (const InputError &e)
+            {
+              fs::remove_all(check_dir);
+              throw InputError(shown + ", run " + r.name + ": " + e.what());
+            }
+        }
+      fs::remove_all(check_dir);
+      for (std::size_t k = 0; k < plan.runs.size(); ++k)
+        {
+          const Run        &r       = plan.runs[k];
+          const std::string old_prm = r.directory + "/run.prm";
+          if (fs::exists(old_prm) && fs::exists(status_file(r)) &&
+              !first_parameter_difference(read_text(old_prm), r.prm_text).empty())
+            throw InputError(shown + ": the finished run '" + r.directory +
+                             "' was made with other parameters than this file now gives it (compare its "
+                             "run.prm): remove that directory to redo it, or choose another 'Output directory'");
+          if (!fs::exists(status_file(r)))
+            plan.pending.push_back(k);
+        }
+    }
+
+    void record_status(const Run &r, const int code, const double seconds)
+    {
+      JsonObject s;
+      s.add("exit_code", code);
+      s.add("run_wall_seconds", seconds);
+      s.write_atomically(status_file(r));
+    }
+
+    // "  finished NAME in 3 s  [2/4 of this sweep, elapsed 5 s, ETA ≈ 4 s (mean of the finished runs)]"
+    std::string finished_line(const Run &r, const double seconds, const int code, const std::size_t done_now,
+                              const std::size_t n_pending, const double elapsed, const std::size_t left,
+                              const double eta)
+    {
+      std::ostringstream line;
+      line << "  finished " << r.name << " in " << seconds_text(seconds)
+           << (code == 0 ? "" : "  FAILED (exit " + std::to_string(code) + ", see run.log)") << "  [" << done_now
+           << "/" << n_pending << " of this sweep, elapsed " << seconds_text(elapsed);
+      if (left > 0)
+        line << ", ETA ≈ " << seconds_text(eta) << " (mean of the finished runs)";
+      line << "]";
+      return line.str();
+    }
+
+    // Without SA_RESTART, so that waitpid and sleeps return when the user interrupts the sweep.
+    void catch_interrupts()
+    {
+      struct sigaction action = {};
+      action.sa_handler       = on_signal;
+      sigemptyset(&action.sa_mask);
+      sigaction(SIGINT, &action, nullptr);
+      sigaction(SIGTERM, &action, nullptr);
+    }
+
+    int sweep_on_ranks(const std::string &prm_file);
   } // namespace
 
   int sweep_command(const std::string &prm_file)
   {
-    const Parameters        base    = Parameters::read(prm_file);
-    const std::string       shown   = fs::path(prm_file).filename().string();
-    const auto              entries = parse_entries(base.sweep.entries, shown);
-    const std::string       root    = base.output_directory;
-
-    // Every combination, the last entry fastest; each run's prm checked before anything starts.
-    std::vector<Run>         runs;
-    std::vector<std::size_t> index(entries.size(), 0);
-    for (bool more = true; more;)
-      {
-        Run                                              r;
-        std::vector<std::pair<std::string, std::string>> overrides;
-        for (std::size_t e = 0; e < entries.size(); ++e)
-          {
-            r.values.push_back(entries[e].values[index[e]]);
-            r.name += (e ? "/" : "") + entries[e].column + "=" + r.values.back();
-            overrides.emplace_back(entries[e].path, r.values.back());
-          }
-        r.directory = root + "/runs/" + r.name;
-        overrides.emplace_back("Output directory", r.directory);
-        overrides.emplace_back("Sweep/Entries", "");
-        // All cores (0) shared among the runs at once: each its share, at least one.
-        if (base.n_threads == 0)
-          overrides.emplace_back("Number of threads",
-                                 std::to_string(std::max(1u, std::thread::hardware_concurrency() /
-                                                               std::max(1u, base.sweep.parallel_runs))));
-        r.prm_text = Parameters::with_overrides(prm_file, overrides);
-        runs.push_back(r);
-        more = false;
-        for (std::size_t e = entries.size(); e-- > 0;)
-          if (++index[e] < entries[e].values.size())
-            {
-              more = true;
-              break;
-            }
-          else
-            index[e] = 0;
-      }
-    const fs::path check_dir = fs::temp_directory_path() / ("softpack-sweep-" + std::to_string(getpid()));
-    create_output_directory(check_dir.string());
-    for (const auto &r : runs)
-      {
-        const std::string check = (check_dir / "run.prm").string();
-        std::ofstream(check) << r.prm_text;
-        try
-          {
-            Parameters::read(check);
-          }
-        catch (const InputError &e)
-          {
-            fs::remove_all(check_dir);
-            throw InputError(shown + ", run " + r.name + ": " + e.what());
-          }
-      }
-    fs::remove_all(check_dir);
-
-    // A finished run is kept only if it was run with the same parameters.
-    std::vector<std::size_t> pending;
-    for (std::size_t k = 0; k < runs.size(); ++k)
-      {
-        const Run        &r       = runs[k];
-        const std::string old_prm = r.directory + "/run.prm";
-        if (fs::exists(old_prm) && fs::exists(status_file(r)) &&
-            !first_parameter_difference(read_text(old_prm), r.prm_text).empty())
-          throw InputError(shown + ": the finished run '" + r.directory +
-                           "' was made with other parameters than this file now gives it (compare its "
-                           "run.prm): remove that directory to redo it, or choose another 'Output directory'");
-        if (!fs::exists(status_file(r)))
-          pending.push_back(k);
-      }
+    if (mpi::n_ranks() > 1)
+      return sweep_on_ranks(prm_file);
+    Plan plan = plan_runs(prm_file, std::thread::hardware_concurrency());
+    check_and_find_pending(plan);
+    const Parameters              &base    = plan.base;
+    const auto                    &entries = plan.entries;
+    const std::string              root    = base.output_directory;
+    std::vector<Run>              &runs    = plan.runs;
+    const std::vector<std::size_t> pending = plan.pending;
     create_output_directory(root);
     const std::string table = root + "/sweep.csv";
     std::cout << "softpack sweep " << prm_file << ": " << runs.size() << " runs, " << runs.size() - pending.size()
               << " already finished, " << base.sweep.parallel_runs << " at a time; runs in " << root << "/runs"
               << std::endl;
 
-    // Without SA_RESTART, so that waitpid returns when the user interrupts the sweep.
-    struct sigaction action = {};
-    action.sa_handler       = on_signal;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, nullptr);
-    sigaction(SIGTERM, &action, nullptr);
+    catch_interrupts();
     using clock = std::chrono::steady_clock;
     const auto                                             start = clock::now();
     std::map<pid_t, std::pair<std::size_t, clock::time_point>> running;
@@ -315,7 +378,7 @@ namespace softpack
             Run &r = runs[pending[next++]];
             create_output_directory(r.directory);
             std::ofstream(r.directory + "/run.prm") << r.prm_text;
-            running[start_child(r)] = {&r - runs.data(), clock::now()};
+            running[start_child(r, environ)] = {&r - runs.data(), clock::now()};
             std::cout << "  started  " << r.name << "  (" << r.directory << "/run.log)" << std::endl;
           }
         int         status = 0;
@@ -329,25 +392,16 @@ namespace softpack
         const int    code    = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
         if (WIFSIGNALED(status) && interrupted)
           break; // killed with the sweep: not finished
-        JsonObject s;
-        s.add("exit_code", code);
-        s.add("run_wall_seconds", seconds);
-        s.write_atomically(status_file(r));
+        record_status(r, code, seconds);
         write_table(table, entries, runs);
         ++done_now;
         seconds_done += seconds;
         failed += code != 0;
         const std::size_t left = pending.size() - next + running.size();
         const double      eta  = seconds_done / done_now * left / base.sweep.parallel_runs;
-        std::ostringstream line;
-        line << "  finished " << r.name << " in " << seconds_text(seconds)
-             << (code == 0 ? "" : "  FAILED (exit " + std::to_string(code) + ", see run.log)") << "  ["
-             << done_now << "/" << pending.size() << " of this sweep, elapsed "
-             << seconds_text(std::chrono::duration<double>(clock::now() - start).count());
-        if (left > 0)
-          line << ", ETA ≈ " << seconds_text(eta) << " (mean of the finished runs)";
-        line << "]";
-        std::cout << line.str() << std::endl;
+        std::cout << finished_line(r, seconds, code, done_now, pending.size(),
+                                   std::chrono::duration<double>(clock::now() - start).count(), left, eta)
+                  << std::endl;
       }
     if (interrupted)
       {
@@ -365,4 +419,145 @@ namespace softpack
               << std::endl;
     return failed == 0 ? 0 : 3;
   }
+
+  namespace
+  {
+    // `mpirun -np K softpack sweep FILE.prm`. Every rank plans the same runs (each with its own
+    // share of cores); rank 0 alone checks them, finds the finished ones and writes sweep.csv.
+    // Each rank keeps Parallel runs children going, taking the next pending run from rank 0's
+    // counter (mpi::WorkQueue); the rank that ran a run writes its sweep_status.json, then tells
+    // rank 0. Ranks poll (their children, rank 0 also the others' messages) instead of blocking,
+    // so that no rank waits in MPI while its children need the cores.
+    int sweep_on_ranks(const std::string &prm_file)
+    {
+      const unsigned int me = mpi::rank(), n_ranks = mpi::n_ranks();
+      const unsigned int cores = mpi::cores_of_this_rank(); // collective: before anything may throw
+      std::optional<Plan> plan;
+      std::exception_ptr  failure;
+      try
+        {
+          plan = plan_runs(prm_file, cores);
+          if (me == 0)
+            {
+              check_and_find_pending(*plan);
+              create_output_directory(plan->base.output_directory);
+            }
+        }
+      catch (...)
+        {
+          failure = std::current_exception();
+        }
+      // One rank reports (main_command prints its one line), every rank stops.
+      if (const unsigned int first = mpi::first_failed(!failure); first < n_ranks)
+        {
+          if (me == first)
+            std::rethrow_exception(failure);
+          return 2;
+        }
+      std::vector<long long> pending(plan->pending.begin(), plan->pending.end());
+      mpi::broadcast(pending);
+
+      const Parameters  &base     = plan->base;
+      const unsigned int at_once  = base.sweep.parallel_runs;
+      const std::string  root     = base.output_directory, table = root + "/sweep.csv";
+      std::vector<Run>  &runs     = plan->runs;
+      auto               run_of   = [&](const std::size_t job) -> const Run & { return runs[pending[job]]; };
+      if (me == 0)
+        std::cout << "softpack sweep " << prm_file << ": " << runs.size() << " runs, "
+                  << runs.size() - pending.size() << " already finished, " << at_once << " at a time on each of "
+                  << n_ranks << " ranks; runs in " << root << "/runs" << std::endl;
+
+      // The children are processes of their own, not ranks: no launcher variables.
+      const auto          env_text = mpi::environment_without_launcher();
+      std::vector<char *> env;
+      for (const auto &e : env_text)
+        env.push_back(const_cast<char *>(e.c_str()));
+      env.push_back(nullptr);
+
+      catch_interrupts();
+      using clock      = std::chrono::steady_clock;
+      const auto start = clock::now();
+      mpi::WorkQueue                                             queue(pending.size());
+      std::map<pid_t, std::pair<std::size_t, clock::time_point>> running; // pid → (job, start)
+      std::size_t done_now = 0, failed = 0;
+      double      seconds_done = 0;
+      while (!interrupted)
+        {
+          bool busy = false;
+          while (running.size() < at_once)
+            {
+              const auto job = queue.take();
+              if (!job)
+                break;
+              const Run &r = run_of(*job);
+              create_output_directory(r.directory);
+              std::ofstream(r.directory + "/run.prm") << r.prm_text;
+              running[start_child(r, env.data())] = {*job, clock::now()};
+              busy = true;
+            }
+          int status = 0;
+          for (pid_t pid; !interrupted && (pid = waitpid(-1, &status, WNOHANG)) > 0;)
+            {
+              const auto it = running.find(pid);
+              if (it == running.end())
+                continue; // not a run of this sweep
+              const auto [job, t0] = it->second;
+              running.erase(it);
+              if (WIFSIGNALED(status) && interrupted)
+                break; // killed with the sweep: not finished
+              const double seconds = std::chrono::duration<double>(clock::now() - t0).count();
+              const int    code    = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+              record_status(run_of(job), code, seconds);
+              queue.report(job, code, seconds);
+              busy = true;
+            }
+          // Rank 0 tells what every rank did; the table in the serial sweep's order.
+          for (const auto &e : queue.serve())
+            {
+              busy         = true;
+              const Run &r = run_of(e.job);
+              if (e.kind == mpi::WorkQueue::Event::taken)
+                {
+                  std::cout << "  started  " << r.name << "  (rank " << e.rank << ", " << r.directory
+                            << "/run.log)" << std::endl;
+                  continue;
+                }
+              write_table(table, plan->entries, runs);
+              ++done_now;
+              seconds_done += e.seconds;
+              failed += e.exit_code != 0;
+              const std::size_t left = pending.size() - done_now;
+              const double      eta  = seconds_done / done_now * left / (at_once * n_ranks);
+              std::cout << finished_line(r, e.seconds, e.exit_code, done_now, pending.size(),
+                                         std::chrono::duration<double>(clock::now() - start).count(), left, eta)
+                        << " on rank " << e.rank << std::endl;
+            }
+          if (running.empty() && queue.all_done())
+            break;
+          if (!busy)
+            {
+              const timespec pause{0, 20'000'000}; // 20 ms: negligible beside a run
+              nanosleep(&pause, nullptr);
+            }
+        }
+      if (interrupted)
+        {
+          for (const auto &[pid, info] : running)
+            kill(pid, SIGTERM);
+          for (const auto &[pid, info] : running)
+            waitpid(pid, nullptr, 0);
+          if (me == 0)
+            std::cout << "softpack sweep: interrupted; " << done_now
+                      << " runs finished now. Start the same command again to go on (finished runs are kept)."
+                      << std::endl;
+          return 130;
+        }
+      if (me != 0)
+        return 0; // rank 0 gives the sweep's exit code
+      write_table(table, plan->entries, runs);
+      std::cout << "softpack sweep: " << runs.size() << " runs finished (" << failed << " failed now) on "
+                << n_ranks << " ranks; table: " << table << std::endl;
+      return failed == 0 ? 0 : 3;
+    }
+  } // namespace
 } // namespace softpack

@@ -8,3 +8,6 @@ add_dependencies(sweep_driver softpack)
 target_link_libraries(sweep_driver softpack_lib)
 set(TEST_TARGET sweep_driver)
 deal_ii_pickup_tests()
+
+# The same under mpirun (tests/sweep/mpi: an area of its own, run by its own driver).
+add_subdirectory(mpi)
