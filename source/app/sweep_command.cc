@@ -481,64 +481,80 @@ namespace softpack
       std::map<pid_t, std::pair<std::size_t, clock::time_point>> running; // pid → (job, start)
       std::size_t done_now = 0, failed = 0;
       double      seconds_done = 0;
-      while (!interrupted)
+      // An error on one rank from here on (a directory that cannot be made, a child that cannot
+      // start) ends the whole job: the other ranks would wait for this one.
+      try
         {
-          bool busy = false;
-          while (running.size() < at_once)
+          while (!interrupted)
             {
-              const auto job = queue.take();
-              if (!job)
-                break;
-              const Run &r = run_of(*job);
-              create_output_directory(r.directory);
-              std::ofstream(r.directory + "/run.prm") << r.prm_text;
-              running[start_child(r, env.data())] = {*job, clock::now()};
-              busy = true;
-            }
-          int status = 0;
-          for (pid_t pid; !interrupted && (pid = waitpid(-1, &status, WNOHANG)) > 0;)
-            {
-              const auto it = running.find(pid);
-              if (it == running.end())
-                continue; // not a run of this sweep
-              const auto [job, t0] = it->second;
-              running.erase(it);
-              if (WIFSIGNALED(status) && interrupted)
-                break; // killed with the sweep: not finished
-              const double seconds = std::chrono::duration<double>(clock::now() - t0).count();
-              const int    code    = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-              record_status(run_of(job), code, seconds);
-              queue.report(job, code, seconds);
-              busy = true;
-            }
-          // Rank 0 tells what every rank did; the table in the serial sweep's order.
-          for (const auto &e : queue.serve())
-            {
-              busy         = true;
-              const Run &r = run_of(e.job);
-              if (e.kind == mpi::WorkQueue::Event::taken)
+              bool busy = false;
+              while (running.size() < at_once)
                 {
-                  std::cout << "  started  " << r.name << "  (rank " << e.rank << ", " << r.directory
-                            << "/run.log)" << std::endl;
-                  continue;
+                  const auto job = queue.take();
+                  if (!job)
+                    break;
+                  const Run &r = run_of(*job);
+                  create_output_directory(r.directory);
+                  std::ofstream(r.directory + "/run.prm") << r.prm_text;
+                  running[start_child(r, env.data())] = {*job, clock::now()};
+                  busy = true;
                 }
-              write_table(table, plan->entries, runs);
-              ++done_now;
-              seconds_done += e.seconds;
-              failed += e.exit_code != 0;
-              const std::size_t left = pending.size() - done_now;
-              const double      eta  = seconds_done / done_now * left / (at_once * n_ranks);
-              std::cout << finished_line(r, e.seconds, e.exit_code, done_now, pending.size(),
-                                         std::chrono::duration<double>(clock::now() - start).count(), left, eta)
-                        << " on rank " << e.rank << std::endl;
+              int status = 0;
+              for (pid_t pid; !interrupted && (pid = waitpid(-1, &status, WNOHANG)) > 0;)
+                {
+                  const auto it = running.find(pid);
+                  if (it == running.end())
+                    continue; // not a run of this sweep
+                  const auto [job, t0] = it->second;
+                  running.erase(it);
+                  if (WIFSIGNALED(status) && interrupted)
+                    break; // killed with the sweep: not finished
+                  const double seconds = std::chrono::duration<double>(clock::now() - t0).count();
+                  const int    code    = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+                  record_status(run_of(job), code, seconds);
+                  queue.report(job, code, seconds);
+                  busy = true;
+                }
+              // Rank 0 tells what every rank did; the table in the serial sweep's order.
+              for (const auto &e : queue.serve())
+                {
+                  busy         = true;
+                  const Run &r = run_of(e.job);
+                  if (e.kind == mpi::WorkQueue::Event::taken)
+                    {
+                      std::cout << "  started  " << r.name << "  (rank " << e.rank << ", " << r.directory
+                                << "/run.log)" << std::endl;
+                      continue;
+                    }
+                  write_table(table, plan->entries, runs);
+                  ++done_now;
+                  seconds_done += e.seconds;
+                  failed += e.exit_code != 0;
+                  const std::size_t left = pending.size() - done_now;
+                  const double      eta  = seconds_done / done_now * left / (at_once * n_ranks);
+                  std::cout << finished_line(r, e.seconds, e.exit_code, done_now, pending.size(),
+                                             std::chrono::duration<double>(clock::now() - start).count(), left, eta)
+                            << " on rank " << e.rank << std::endl;
+                }
+              if (running.empty() && queue.all_done())
+                break;
+              if (!busy)
+                {
+                  const timespec pause{0, 20'000'000}; // 20 ms: negligible beside a run
+                  nanosleep(&pause, nullptr);
+                }
             }
-          if (running.empty() && queue.all_done())
-            break;
-          if (!busy)
-            {
-              const timespec pause{0, 20'000'000}; // 20 ms: negligible beside a run
-              nanosleep(&pause, nullptr);
-            }
+        }
+      catch (const std::exception &e)
+        {
+          for (const auto &[pid, info] : running)
+            kill(pid, SIGTERM);
+          for (const auto &[pid, info] : running)
+            waitpid(pid, nullptr, 0);
+          const bool input = dynamic_cast<const InputError *>(&e) != nullptr;
+          std::cerr << "softpack: " << (input ? "error" : "internal error") << " (rank " << me << "): " << e.what()
+                    << std::endl;
+          mpi::abort(input ? 2 : 1);
         }
       if (interrupted)
         {

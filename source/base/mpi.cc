@@ -75,6 +75,13 @@ namespace softpack::mpi
     return first;
   }
 
+  void abort(const int exit_code)
+  {
+    if (running())
+      MPI_Abort(MPI_COMM_WORLD, exit_code);
+    std::exit(exit_code);
+  }
+
   void broadcast(std::vector<long long> &values)
   {
     if (!running())

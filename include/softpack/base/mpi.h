@@ -43,6 +43,10 @@ namespace softpack
      * may fail on any rank, so that one rank reports and every rank stops. */
     unsigned int first_failed(bool ok);
 
+    /** Ends every rank of the job with @p exit_code (MPI_Abort; without MPI, std::exit): for an
+     * error on one rank once the ranks work together, where the others would wait for it. */
+    [[noreturn]] void abort(int exit_code);
+
     /** Rank 0's @p values on every rank (collective; unchanged without MPI). */
     void broadcast(std::vector<long long> &values);
 
