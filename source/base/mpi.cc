@@ -15,6 +15,8 @@ namespace softpack::mpi
 {
   namespace
   {
+    bool started_here = false; // this process called MPI_Init
+
     bool running()
     {
       int initialised = 0, finalised = 0;
@@ -39,7 +41,7 @@ namespace softpack::mpi
     // Only the main thread calls MPI; the runs' threads are in their own processes.
     int provided = 0;
     MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
-    initialised_here = true;
+    initialised_here = started_here = true;
   }
 
   Session::~Session()
@@ -129,3 +131,12 @@ namespace softpack::mpi
     return kept;
   }
 } // namespace softpack::mpi
+
+// LeakSanitizer (scripts/sanitize.sh) asks this at exit. A process that started MPI is not
+// checked: Open MPI unloads its components in MPI_Finalize, and what they allocated in MPI_Init
+// is then reported from modules without a name, which no suppression can match. Every process
+// without MPI (all but the ranks of an mpirun) is checked as before.
+extern "C" int __lsan_is_turned_off()
+{
+  return softpack::mpi::started_here;
+}
