@@ -1,7 +1,8 @@
 // `mpirun -np K softpack ...` as a user starts it. The test's name says what is checked:
 //   sweep_two_ranks  a sweep on 2 ranks against the same sweep without MPI: the same sweep.csv
-//                    and the same summary.json, run.prm and final state of every run (wall-clock
-//                    fields and the thread count aside); started again, it has nothing to do;
+//                    and the same summary.json, run.prm and time_series.csv of every run
+//                    (wall-clock fields and the thread count aside); started again, it has
+//                    nothing to do;
 //   sweep_resume     a sweep on 2 ranks interrupted (SIGTERM to mpirun, as Ctrl-C) once its first
 //                    run has finished, then resumed on 3 ranks: the finished runs are kept, exactly
 //                    the others run again, and the table is the uninterrupted sweep's;
