@@ -13,8 +13,10 @@ namespace softpack
         double      lx, ly;
         if (c.j >= 0)
           {
-            lx = net.bodies[c.j].x - bi.x;
-            ly = net.bodies[c.j].y - bi.y;
+            // The branch vector; in a periodic box, its minimum image.
+            const Vector2 l = net.periodic.difference({{net.bodies[c.j].x, net.bodies[c.j].y}}, {{bi.x, bi.y}});
+            lx = l[0];
+            ly = l[1];
           }
         else
           {
@@ -26,7 +28,7 @@ namespace softpack
         sxy += lx * c.fy;
         syx += ly * c.fx;
       }
-    const double a = net.domain.area();
+    const double a = net.area();
     return {{sxx / a, syy / a, 0.5 * (sxy + syx) / a}};
   }
 
@@ -47,7 +49,7 @@ namespace softpack
         solid += b.area;
         diameters += 2 * b.radius;
       }
-    m.phi           = solid / net.domain.area();
+    m.phi           = solid / net.area();
     m.mean_diameter = n ? diameters / n : 0;
 
     // Contacts that bear force, and the count per body.

@@ -27,7 +27,7 @@ namespace softpack
   {
     const char *analyse_usage =
       "usage: softpack analyse SNAPSHOT.h5 [options]\n"
-      "       softpack analyse --particles P.csv --contacts C.csv [--periodic LX,LY [--origin X0,Y0]]\n"
+      "       softpack analyse --particles P.csv --contacts C.csv [--periodic LX,LY [--origin X0,Y0] | --periodic BOX.csv]\n"
       "                        [--box XMIN,XMAX,YMIN,YMAX] [options]\n"
       "options: -o DIR (default: beside the input), --force-threshold T (× mean normal force, default 0), --no-figures";
 
@@ -103,7 +103,7 @@ namespace softpack
     std::string snapshot, particles, contacts, out_dir;
     CellNetworkOptions    options;
     std::optional<Domain> box;
-    bool                  origin_given = false;
+    bool                  origin_given = false, box_file = false;
     bool                  figures      = true;
     std::vector<double>   origin{0, 0};
     for (std::size_t a = 0; a < args.size(); ++a)
@@ -122,7 +122,17 @@ namespace softpack
           contacts = value();
         else if (arg == "--periodic")
           {
-            const auto v = numbers(arg, value(), 2);
+            const std::string given = value();
+            if (given.find(',') == std::string::npos && given.size() > 4 &&
+                given.compare(given.size() - 4, 4, ".csv") == 0)
+              {
+                // The box.csv of `softpack export`: LX, LY and the origin.
+                options.periodic = read_periodic_box_csv(given);
+                origin           = {options.periodic.x0, options.periodic.y0};
+                box_file         = true;
+                continue;
+              }
+            const auto v = numbers(arg, given, 2);
             if (!(v[0] > 0 && v[1] > 0))
               throw InputError("--periodic: LX and LY must be positive");
             options.periodic.enabled = true;
@@ -158,6 +168,8 @@ namespace softpack
       }
     if (origin_given && !options.periodic.enabled)
       throw InputError("--origin needs --periodic");
+    if (origin_given && box_file)
+      throw InputError("--origin with --periodic BOX.csv: the box file holds the origin");
     options.periodic.x0 = origin[0];
     options.periodic.y0 = origin[1];
     const bool csv = !particles.empty() || !contacts.empty();
@@ -166,10 +178,12 @@ namespace softpack
     if (csv == !snapshot.empty())
       throw InputError("give either a snapshot or --particles and --contacts\n" + std::string(analyse_usage));
     if (!csv && (options.periodic.enabled || box))
-      throw InputError("--periodic and --box are for CSV input; a snapshot has its own walls");
+      throw InputError("--periodic and --box are for CSV input; a snapshot has its own walls or periodic cell");
 
     const ContactNetwork net =
       csv ? read_network_csv(particles, contacts, options.periodic, box) : read_snapshot(snapshot).network;
+    if (!csv) // a periodic snapshot carries its box
+      options.periodic = net.periodic;
     if (out_dir.empty())
       {
         out_dir = std::filesystem::path(csv ? particles : snapshot).parent_path().string();

@@ -1,6 +1,8 @@
 // The hard-disc scene of a compression: rigid discs from a random gas or a saved state
-// (Compression/Initial state), and their DEM solver.
+// (Compression/Initial state), between walls or in a periodic cell (Domain/Boundary), and their
+// DEM solver.
 #include <softpack/app/compression_run.h>
+#include <softpack/base/input_error.h>
 #include <softpack/base/parameters.h>
 #include <softpack/contact/contact_law.h>
 #include <softpack/contact/contact_laws.h>
@@ -53,6 +55,21 @@ namespace softpack
                                           p.time_integration.neighbour_skin * p.particles.mean_diameter);
         // The disc–disc law by name (Contact/Contact law); `law` stays the walls' penalty.
         dem->set_disc_contact_law(contact_laws().create(p.contact.law, p.contact));
+
+        const bool periodic = p.domain.boundary == DomainParameters::Boundary::periodic;
+        if (!p.compression.initial_state.empty() && saved.cell.has_value() != periodic)
+          throw InputError("the entry 'Domain/Boundary' = " + std::string(periodic ? "periodic" : "walls") +
+                           " with 'Compression/Initial state' = '" + p.compression.initial_state + "', a " +
+                           (saved.cell ? "periodic" : "walled") + " snapshot: allowed here: Boundary = " +
+                           (saved.cell ? "periodic" : "walls"));
+        if (periodic)
+          {
+            // A random gas starts in the square it was placed in (no disc reaches its edges, so no
+            // pair overlaps across a face either); a saved state in its own cell.
+            cell = saved.cell ? *saved.cell : PeriodicCell::rectangle(domain);
+            check_cell_size(p);
+            dem->set_periodic_cell(cell);
+          }
       }
 
       PackingSolver &solver() override { return *dem; }
@@ -68,7 +85,8 @@ namespace softpack
       std::string banner(const std::string &prm_file) const override
       {
         std::ostringstream s;
-        s << "softpack run " << prm_file << ": " << discs.size() << " discs, mu = " << law.friction
+        s << "softpack run " << prm_file << ": " << discs.size() << " discs"
+          << (dem->periodic_cell() ? " in a periodic cell" : "") << ", mu = " << law.friction
           << ", sigma0 = " << sigma0 << " Pa, dt = " << estimate.step << " s (" << safety << " of the critical "
           << estimate.critical << " s)";
         return s.str();
@@ -77,8 +95,29 @@ namespace softpack
       void add_details(JsonObject &) const override {}
 
     private:
+      // The smallest cell a compression can reach (the discs' area at φ = 1) must stay wider than
+      // twice the neighbour list's largest pair distance, or the minimum image is ambiguous.
+      void check_cell_size(const Parameters &p) const
+      {
+        const double d_max = 2 * *std::max_element(discs.radius.begin(), discs.radius.end());
+        const double skin  = p.time_integration.neighbour_skin * p.particles.mean_diameter;
+        const double side  = std::sqrt(discs.total_area());
+        const double need  = 2 * (d_max + skin);
+        if (side < need)
+          {
+            std::ostringstream s;
+            s << "the entry 'Particles/Number of particles' = " << discs.size()
+              << " is too few for 'Domain/Boundary' = periodic: the cell these discs fill at phi = 1 is " << side
+              << " m wide, less than two largest diameters plus two skins (" << need
+              << " m); allowed: about " << std::ceil(discs.size() * need * need / (side * side))
+              << " particles or more";
+            throw InputError(s.str());
+          }
+      }
+
       DiscSystem                 discs;
       Domain                     domain;
+      PeriodicCell               cell;
       Snapshot                   saved;
       ContactLaw                 law;
       TimeStepEstimate           estimate;

@@ -51,6 +51,15 @@ namespace softpack
       return b;
     }
 
+    // The cell's edge vectors and origin (summary.json of a periodic run).
+    std::string cell_json(const PeriodicCell &c)
+    {
+      char b[256];
+      std::snprintf(b, sizeof b, "{\"a\": [%.12g, %.12g], \"b\": [%.12g, %.12g], \"origin\": [%.12g, %.12g]}",
+                    c.a_x(), c.a_y(), c.b_x(), c.b_y(), c.origin_x(), c.origin_y());
+      return b;
+    }
+
     // Nothing non-finite, no overlap beyond a tenth of the smallest diameter, and what the
     // solver itself checks (inverted elements).
     std::string instability(const PackingSolver &solver, const ContactNetwork &net, const double d_min)
@@ -248,7 +257,9 @@ namespace softpack
     if (!(rx == ry && rx > 0 && rx * m.dt < 1))
       return 0;
     const double        s         = 1 - rx * m.dt;
-    const unsigned long n_contact = gas_compression::steps_to_first_contact(solver.bodies(), solver.walls(), s);
+    const unsigned long n_contact =
+      solver.periodic_cell() ? gas_compression::steps_to_first_contact(solver.bodies(), *solver.periodic_cell(), s) :
+                               gas_compression::steps_to_first_contact(solver.bodies(), solver.walls(), s);
     const unsigned long skipped   = std::min(n_contact > gas_margin ? n_contact - gas_margin : 0, last_step() - m.run.step);
     if (skipped == 0)
       return 0;
@@ -442,6 +453,11 @@ namespace softpack
         summary.add(key, seconds);
       }
     summary.add_raw("domain", domain_json(solver.walls()));
+    if (const PeriodicCell *cell = solver.periodic_cell()) // no walls: the stress above is the contacts'
+      {
+        summary.add("boundary", "periodic");
+        summary.add_raw("periodic_cell", cell_json(*cell));
+      }
     summary.write_atomically(dir + "/summary.json");
 
     // Screen: O(1) figures only, so that a reference output can be compared.

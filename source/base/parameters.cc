@@ -77,6 +77,28 @@ namespace softpack
     prm.leave_subsection();
   }
 
+  void DomainParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Domain");
+    prm.declare_entry("Boundary", "walls", Selection("walls|periodic"),
+                      "walls: four rigid frictionless walls around a square (the paper's scene), moved by "
+                      "the stress servo. periodic: no walls, a periodic cell (edge vectors and origin, "
+                      "SPEC §9) that the servo scales; contacts by the minimum image, the stress from the "
+                      "contacts (Love–Weber over the cell area), the cell stored in final.h5 and "
+                      "checkpoints, and its network analysed as periodic (no wall cells). Hard discs "
+                      "only so far (Soft fraction = 0, Scene = isotropic compression); the cell must stay "
+                      "wider than twice (largest diameter + Neighbour skin), so it needs enough particles "
+                      "(a few dozen).");
+    prm.leave_subsection();
+  }
+
+  void DomainParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Domain");
+    boundary = prm.get("Boundary") == "periodic" ? Boundary::periodic : Boundary::walls;
+    prm.leave_subsection();
+  }
+
   void ParticleParameters::parse_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Particles");
@@ -452,6 +474,7 @@ namespace softpack
                       "Threads of the step loop (0: all cores). Results do not depend on it (the same "
                       "bits on any number). In a sweep, 0 gives each of the Parallel runs its share of the cores.");
     ParticleParameters::declare_parameters(prm);
+    DomainParameters::declare_parameters(prm);
     ContactParameters::declare_parameters(prm);
     SoftMaterialParameters::declare_parameters(prm);
     SoftBodyParameters::declare_parameters(prm);
@@ -471,6 +494,7 @@ namespace softpack
     scene            = prm.get("Scene");
     n_threads        = prm.get_integer("Number of threads");
     particles.parse_parameters(prm);
+    domain.parse_parameters(prm);
     contact.parse_parameters(prm);
     soft_material.parse_parameters(prm);
     soft_bodies.parse_parameters(prm);
@@ -537,6 +561,19 @@ namespace softpack
           << "': a mixture cannot start from a saved final state yet (an interrupted mixture run resumes "
              "from the checkpoint.h5 in its Output directory instead: see the Checkpoint entries); "
              "allowed here: Soft fraction = 0, or an empty Initial state";
+        throw InputError(s.str());
+      }
+    if (domain.boundary == DomainParameters::Boundary::periodic && scene != "isotropic compression")
+      throw InputError(file + ": the entry 'Domain/Boundary' = periodic with 'Scene' = " + scene +
+                       ": a periodic cell is for packings; allowed here: Boundary = walls, or Scene = "
+                       "isotropic compression");
+    if (domain.boundary == DomainParameters::Boundary::periodic && particles.soft_fraction > 0.)
+      {
+        std::ostringstream s;
+        s << file << ": the entry 'Domain/Boundary' = periodic with 'Particles/Soft fraction' = "
+          << particles.soft_fraction
+          << ": periodic cells are for hard discs so far (soft bodies straddling a face are later work); "
+             "allowed here: Soft fraction = 0, or Boundary = walls";
         throw InputError(s.str());
       }
     if (!compression.initial_state.empty() && !std::filesystem::exists(compression.initial_state))

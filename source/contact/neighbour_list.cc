@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace softpack
 {
@@ -34,13 +35,12 @@ namespace softpack
     }
   } // namespace
 
-  void NeighbourList::build(const DiscSystem &discs, const Domain &domain, const double skin)
+  void NeighbourList::walled_candidates(const DiscSystem &discs, const Domain &domain,
+                                        std::vector<std::uint32_t> &new_first,
+                                        std::vector<std::uint32_t> &new_second) const
   {
-    const std::size_t n     = discs.size();
-    const double      r_max = n ? *std::max_element(discs.radius.begin(), discs.radius.end()) : 0;
-    skin_length             = skin;
-    cutoff                  = 2 * r_max + skin;
-
+    const std::size_t n    = discs.size();
+    const double      skin = skin_length;
     // Cell list over the domain (discs slightly past a wall go to the edge cells).
     const int    nx = std::max(1, static_cast<int>(domain.width() / cutoff));
     const int    ny = std::max(1, static_cast<int>(domain.height() / cutoff));
@@ -62,9 +62,7 @@ namespace softpack
         cell_discs[fill[cell_of_disc[i]]++] = i;
     }
 
-    std::vector<std::uint32_t> new_first, new_second, candidates;
-    new_first.reserve(first.size() + n);
-    new_second.reserve(first.size() + n);
+    std::vector<std::uint32_t> candidates;
     for (std::size_t i = 0; i < n; ++i)
       {
         candidates.clear();
@@ -91,6 +89,22 @@ namespace softpack
             new_second.push_back(j);
           }
       }
+  }
+
+  void NeighbourList::build(const DiscSystem &discs, const Domain &domain, const double skin)
+  {
+    const std::size_t n     = discs.size();
+    const double      r_max = n ? *std::max_element(discs.radius.begin(), discs.radius.end()) : 0;
+    skin_length             = skin;
+    cutoff                  = 2 * r_max + skin;
+
+    std::vector<std::uint32_t> new_first, new_second;
+    new_first.reserve(first.size() + n);
+    new_second.reserve(first.size() + n);
+    if (periodic)
+      periodic_candidates(discs, new_first, new_second);
+    else
+      walled_candidates(discs, domain, new_first, new_second);
 
     // Carry the history over: both lists are sorted by (first, second).
     std::vector<double> new_history(new_first.size(), 0.0);
@@ -115,6 +129,78 @@ namespace softpack
     ++builds;
   }
 
+  void NeighbourList::periodic_candidates(const DiscSystem &discs, std::vector<std::uint32_t> &new_first,
+                                          std::vector<std::uint32_t> &new_second) const
+  {
+    const PeriodicCell &cell = *periodic;
+    const std::size_t   n    = discs.size();
+    // The minimum image is the only image within the cutoff only if the cell is twice as wide.
+    if (std::min(cell.width_a(), cell.width_b()) < 2 * cutoff)
+      {
+        std::ostringstream s;
+        s << "the periodic cell (" << cell.width_a() << " by " << cell.width_b()
+          << " across its faces) is narrower than twice the largest pair distance " << cutoff
+          << " (the largest diameter plus the skin): use more particles or a smaller Neighbour skin";
+        throw InputError(s.str());
+      }
+
+    // A cell list in fractional coordinates, wrapped across the faces: n_a × n_b bins at least
+    // a cutoff wide; with fewer than three along an axis, the 3 × 3 stencil is made distinct.
+    const int na = std::max(1, static_cast<int>(cell.width_a() / cutoff));
+    const int nb = std::max(1, static_cast<int>(cell.width_b() / cutoff));
+    std::vector<std::uint32_t> bin_start(static_cast<std::size_t>(na) * nb + 1, 0), bin_of(n);
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        double sa, sb;
+        cell.fractional(discs.x[i] - cell.origin_x(), discs.y[i] - cell.origin_y(), sa, sb);
+        sa -= std::floor(sa);
+        sb -= std::floor(sb);
+        const int a = std::clamp(static_cast<int>(sa * na), 0, na - 1);
+        const int b = std::clamp(static_cast<int>(sb * nb), 0, nb - 1);
+        ++bin_start[(bin_of[i] = b * na + a) + 1];
+      }
+    for (std::size_t c = 1; c < bin_start.size(); ++c)
+      bin_start[c] += bin_start[c - 1];
+    std::vector<std::uint32_t> bin_discs(n);
+    {
+      std::vector<std::uint32_t> fill(bin_start.begin(), bin_start.end() - 1);
+      for (std::size_t i = 0; i < n; ++i)
+        bin_discs[fill[bin_of[i]]++] = i;
+    }
+
+    std::vector<std::uint32_t> candidates;
+    std::vector<int>           stencil;
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        candidates.clear();
+        stencil.clear();
+        const int a0 = bin_of[i] % na, b0 = bin_of[i] / na;
+        for (int db = -1; db <= 1; ++db)
+          for (int da = -1; da <= 1; ++da)
+            stencil.push_back(((b0 + db + nb) % nb) * na + (a0 + da + na) % na);
+        std::sort(stencil.begin(), stencil.end());
+        stencil.erase(std::unique(stencil.begin(), stencil.end()), stencil.end());
+        for (const int c : stencil)
+          for (std::uint32_t k = bin_start[c]; k < bin_start[c + 1]; ++k)
+            {
+              const std::uint32_t j = bin_discs[k];
+              if (j <= i)
+                continue;
+              double dx = discs.x[j] - discs.x[i], dy = discs.y[j] - discs.y[i];
+              cell.minimum_image(dx, dy);
+              const double s = discs.radius[i] + discs.radius[j] + skin_length;
+              if (dx * dx + dy * dy < s * s)
+                candidates.push_back(j);
+            }
+        std::sort(candidates.begin(), candidates.end());
+        for (const auto j : candidates)
+          {
+            new_first.push_back(i);
+            new_second.push_back(j);
+          }
+      }
+  }
+
   bool NeighbourList::needs_rebuild(const DiscSystem &discs) const
   {
     if (x_ref.size() != discs.size())
@@ -122,8 +208,10 @@ namespace softpack
     double max_d2 = 0;
     for (std::size_t i = 0; i < discs.size(); ++i)
       {
-        const double dx = discs.x[i] - x_ref[i], dy = discs.y[i] - y_ref[i];
-        max_d2          = std::max(max_d2, dx * dx + dy * dy);
+        double dx = discs.x[i] - x_ref[i], dy = discs.y[i] - y_ref[i];
+        if (periodic) // a disc wrapped across a face has moved by its minimum image
+          periodic->minimum_image(dx, dy);
+        max_d2 = std::max(max_d2, dx * dx + dy * dy);
       }
     return 2 * std::sqrt(max_d2) + affine_strain * cutoff > skin_length;
   }

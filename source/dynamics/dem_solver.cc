@@ -37,8 +37,16 @@ namespace softpack
     pair_law = std::move(disc_law);
   }
 
+  void DemSolver::set_periodic_cell(PeriodicCell &c)
+  {
+    cell = &c;
+    list.set_periodic(cell);
+    domain = cell->bounding_box();
+  }
+
   void DemSolver::initialise()
   {
+    wrap_into_cell();
     list.build(discs, domain, skin);
     compute_forces();
   }
@@ -47,6 +55,7 @@ namespace softpack
                              const std::vector<std::uint32_t> &second,
                              const std::vector<double> &       history)
   {
+    wrap_into_cell();
     list.build(discs, domain, skin);
     for (std::size_t k = 0; k < history.size(); ++k)
       list.set_history(first[k], second[k], history[k]);
@@ -59,10 +68,10 @@ namespace softpack
     if (rate_x != 0 || rate_y != 0)
       {
         const AffineStep affine(domain, rate_x, rate_y, dt);
-        affine.apply(discs.x, discs.y);
-        affine.apply(domain);
+        apply(affine);
         list.apply_affine(affine.sx, affine.sy, affine.cx, affine.cy);
       }
+    wrap_into_cell();
     if (list.needs_rebuild(discs))
       list.build(discs, domain, skin);
     compute_forces();
@@ -71,11 +80,32 @@ namespace softpack
 
   void DemSolver::scale_gas(const double scale)
   {
-    const AffineStep affine = AffineStep::scaling(domain, scale);
-    affine.apply(discs.x, discs.y);
-    affine.apply(domain);
+    apply(AffineStep::scaling(domain, scale));
+    wrap_into_cell();
     list.build(discs, domain, skin);
     compute_forces();
+  }
+
+  void DemSolver::apply(const AffineStep &affine)
+  {
+    affine.apply(discs.x, discs.y);
+    if (cell)
+      {
+        cell->scale(affine.sx, affine.sy, affine.cx, affine.cy);
+        domain = cell->bounding_box();
+      }
+    else
+      affine.apply(domain);
+  }
+
+  void DemSolver::wrap_into_cell()
+  {
+    if (!cell)
+      return;
+    parallel::for_each_chunk(discs.size(), chunk_size, [&](std::size_t, std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i)
+        cell->wrap(discs.x[i], discs.y[i]);
+    });
   }
 
   VelocityPower DemSolver::velocity_power() const
@@ -98,6 +128,7 @@ namespace softpack
 
     // Gather per disc in a fixed order; walls; mass-proportional damping.
     const std::size_t n = discs.size();
+    const bool        periodic = cell != nullptr;
     std::vector<std::array<double, 6>> chunk_walls(parallel::n_chunks(n, chunk_size));
     const double k_n = law.normal_stiffness;
     const double c_wall = 2 * law.damping_ratio * std::sqrt(k_n);
@@ -132,10 +163,13 @@ namespace softpack
             k_out += l * l;
             return f;
           };
-          fx += wall(r - (discs.x[i] - domain.x_min), discs.vx[i], w[0], w[4], discs.x[i] - domain.x_min);
-          fx -= wall(r - (domain.x_max - discs.x[i]), -discs.vx[i], w[1], w[4], domain.x_max - discs.x[i]);
-          fy += wall(r - (discs.y[i] - domain.y_min), discs.vy[i], w[2], w[5], discs.y[i] - domain.y_min);
-          fy -= wall(r - (domain.y_max - discs.y[i]), -discs.vy[i], w[3], w[5], domain.y_max - discs.y[i]);
+          if (!periodic)
+            {
+              fx += wall(r - (discs.x[i] - domain.x_min), discs.vx[i], w[0], w[4], discs.x[i] - domain.x_min);
+              fx -= wall(r - (domain.x_max - discs.x[i]), -discs.vx[i], w[1], w[4], domain.x_max - discs.x[i]);
+              fy += wall(r - (discs.y[i] - domain.y_min), discs.vy[i], w[2], w[5], discs.y[i] - domain.y_min);
+              fy -= wall(r - (domain.y_max - discs.y[i]), -discs.vy[i], w[3], w[5], domain.y_max - discs.y[i]);
+            }
           discs.fx[i]     = fx - alpha * discs.mass[i] * discs.vx[i];
           discs.fy[i]     = fy - alpha * discs.mass[i] * discs.vy[i];
           discs.torque[i] = tq;
@@ -155,17 +189,30 @@ namespace softpack
         ks[0] += s[0];
         ks[1] += s[1];
       }
-    const double a = domain.area();
+    const double a = periodic ? cell->area() : domain.area();
     stiffness  = {{k_n * ks[0] / a, k_n * ks[1] / a}};
+    if (periodic)
+      {
+        // Love–Weber over the cell: σ = (1/|det h|) Σ_p d_p ⊗ f_p, compression positive.
+        std::array<double, 4> s{};
+        for (const auto &c : pairs.stress_sums)
+          for (unsigned int k = 0; k < 4; ++k)
+            s[k] += c[k];
+        contact_stress = {{s[0] / a, s[1] / a, 0.5 * (s[2] + s[3]) / a}};
+      }
   }
 
   double DemSolver::wall_stress_xx() const
   {
+    if (cell)
+      return contact_stress[0];
     return 0.5 * (wall_force[0] + wall_force[1]) / domain.height();
   }
 
   double DemSolver::wall_stress_yy() const
   {
+    if (cell)
+      return contact_stress[1];
     return 0.5 * (wall_force[2] + wall_force[3]) / domain.width();
   }
 
@@ -182,6 +229,13 @@ namespace softpack
   {
     ContactNetwork net;
     net.domain = domain;
+    if (cell)
+      {
+        // The analysis' periodic box is a rectangle; a sheared cell is later work (issue 15).
+        if (!cell->rectangular())
+          throw InputError("the contact network of a sheared periodic cell is not written yet");
+        net.periodic = PeriodicBox{true, cell->a_x(), cell->b_y(), cell->origin_x(), cell->origin_y()};
+      }
     net.bodies.reserve(discs.size());
     for (std::size_t i = 0; i < discs.size(); ++i)
       net.bodies.push_back({discs.x[i], discs.y[i], M_PI * discs.radius[i] * discs.radius[i],
@@ -192,16 +246,22 @@ namespace softpack
         if (pair_fx[p] == 0 && pair_fy[p] == 0)
           continue;
         const std::uint32_t i = list.first[p], j = list.second[p];
-        const double dx = discs.x[j] - discs.x[i], dy = discs.y[j] - discs.y[i];
+        double dx = discs.x[j] - discs.x[i], dy = discs.y[j] - discs.y[i];
+        if (cell)
+          cell->minimum_image(dx, dy);
         const double d = std::sqrt(dx * dx + dy * dy), nx = dx / d, ny = dy / d;
         const double overlap = discs.radius[i] + discs.radius[j] - d;
         const double f_n     = pair_fx[p] * nx + pair_fy[p] * ny;
         if (overlap <= 0 || f_n <= 0)
           continue;
         const double a_i = discs.radius[i] - 0.5 * overlap;
-        net.contacts.push_back({int(i), int(j), discs.x[i] + a_i * nx, discs.y[i] + a_i * ny,
-                                pair_fx[p], pair_fy[p], f_n, overlap});
+        double       cx = discs.x[i] + a_i * nx, cy = discs.y[i] + a_i * ny;
+        if (cell) // the contact point in the cell too
+          cell->wrap(cx, cy);
+        net.contacts.push_back({int(i), int(j), cx, cy, pair_fx[p], pair_fy[p], f_n, overlap});
       }
+    if (cell)
+      return net;
 
     // Wall contacts: i the disc, j the wall, force by the disc on the wall.
     const double k_n = law.normal_stiffness;
@@ -239,6 +299,12 @@ namespace softpack
     c.put("dem/wall_force", std::vector<double>(wall_force.begin(), wall_force.end()));
     c.put("dem/stiffness", std::vector<double>(stiffness.begin(), stiffness.end()));
     c.put("dem/time_step", dt);
+    if (cell) // only then: a walled checkpoint keeps its layout
+      {
+        c.put("dem/periodic_cell", std::vector<double>{cell->a_x(), cell->a_y(), cell->b_x(), cell->b_y(),
+                                                     cell->origin_x(), cell->origin_y()});
+        c.put("dem/contact_stress", std::vector<double>(contact_stress.begin(), contact_stress.end()));
+      }
   }
 
   void DemSolver::load(const StateArchive &c)
@@ -257,11 +323,22 @@ namespace softpack
     for (unsigned int a = 0; a < 4; ++a)
       wall_force[a] = w.at(a);
     stiffness = {{k.at(0), k.at(1)}};
+    if (cell)
+      {
+        if (!c.has("dem/periodic_cell"))
+          throw InputError("the checkpoint has no periodic cell: it was written by a run between walls");
+        const auto &h = c.get_reals("dem/periodic_cell"), &s = c.get_reals("dem/contact_stress");
+        if (h.size() != 6 || s.size() != 3)
+          throw InputError("the checkpoint's periodic cell is damaged (not six numbers and a stress)");
+        *cell          = PeriodicCell(h[0], h[1], h[2], h[3], h[4], h[5]);
+        domain         = cell->bounding_box();
+        contact_stress = {{s[0], s[1], s[2]}};
+      }
   }
 
   PackingState DemSolver::state() const
   {
-    PackingState st{discs, domain, {}, {}, {}, {}};
+    PackingState st{discs, domain, {}, {}, {}, {}, cell};
     for (std::size_t p = 0; p < list.n_pairs(); ++p)
       if (list.history[p] != 0)
         {

@@ -23,5 +23,13 @@ namespace softpack
     c << std::setprecision(17) << "i,j,x,y,fx,fy\n";
     for (const auto &k : net.contacts)
       c << k.i << ',' << k.j << ',' << k.x << ',' << k.y << ',' << k.fx << ',' << k.fy << '\n';
+    if (net.periodic.enabled)
+      {
+        std::ofstream b(dir + "/box.csv");
+        b << std::setprecision(17) << "lx,ly,x0,y0\n"
+          << net.periodic.lx << ',' << net.periodic.ly << ',' << net.periodic.x0 << ',' << net.periodic.y0 << '\n';
+        if (!b)
+          throw InputError("cannot write '" + dir + "/box.csv'");
+      }
   }
 } // namespace softpack

@@ -113,6 +113,17 @@ namespace softpack
     };
   } // namespace
 
+  PeriodicBox read_periodic_box_csv(const std::string &file)
+  {
+    const Table t(file, {"lx", "ly", "x0", "y0"});
+    if (t.size() != 1)
+      throw InputError("'" + file + "' holds " + std::to_string(t.size()) + " boxes: it needs one row lx,ly,x0,y0");
+    PeriodicBox box{true, t.number(0, "lx"), t.number(0, "ly"), t.number(0, "x0"), t.number(0, "y0")};
+    if (!(box.lx > 0 && box.ly > 0))
+      throw InputError(t.where(0) + ": lx and ly must be positive");
+    return box;
+  }
+
   ContactNetwork read_network_csv(const std::string &particles_file,
                                   const std::string &contacts_file,
                                   const PeriodicBox &periodic,
@@ -190,6 +201,7 @@ namespace softpack
         net.contacts.push_back(k);
       }
 
+    net.periodic = periodic; // φ and the Love–Weber stress then take the box's area and minimum images
     if (box)
       net.domain = *box;
     else if (periodic.enabled)

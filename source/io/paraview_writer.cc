@@ -54,6 +54,13 @@ namespace softpack
           p.vertices[0]   = Point<2>(bi.x, bi.y);
           p.vertices[1]   = c.j >= 0 ? Point<2>(network.bodies[c.j].x, network.bodies[c.j].y) :
                                        Point<2>(c.x, c.y);
+          if (c.j >= 0 && network.periodic.enabled)
+            {
+              // A contact across a periodic face: the line to the partner's image beside bi.
+              const Vector2 l = network.periodic.difference({{network.bodies[c.j].x, network.bodies[c.j].y}},
+                                                            {{bi.x, bi.y}});
+              p.vertices[1]   = Point<2>(bi.x + l[0], bi.y + l[1]);
+            }
           p.patch_index   = patches.size();
           p.reference_cell = ReferenceCells::Line;
           p.data.reinit(2, 2);

@@ -221,6 +221,16 @@ namespace softpack
       require_finite(dom, "domain");
       s.domain = Domain{dom[0], dom[1], dom[2], dom[3]};
       require(s.domain.width() > 0 && s.domain.height() > 0, "its domain has no area");
+      if (H5Lexists(file, "periodic_cell", H5P_DEFAULT) > 0)
+        {
+          const auto h = read_numbers<double>(file, "periodic_cell", "periodic_cell", H5T_NATIVE_DOUBLE, false);
+          require(h.size() == 6, "its dataset 'periodic_cell' does not hold six numbers (a_x, a_y, b_x, b_y, x0, y0)");
+          require_finite(h, "periodic_cell");
+          require(h[0] * h[3] - h[2] * h[1] > 0, "its periodic cell has det [a b] <= 0");
+          s.cell = PeriodicCell(h[0], h[1], h[2], h[3], h[4], h[5]);
+          require(s.cell->rectangular(), "its periodic cell is sheared (b_x or a_y not 0): not read yet");
+          s.network.periodic = PeriodicBox{true, h[0], h[3], h[4], h[5]};
+        }
 
       {
         const Handle b    = open_group(file, "bodies");
@@ -284,6 +294,7 @@ namespace softpack
         for (std::size_t k = 0; k < m; ++k)
           {
             const int i = ci[k], j = cj[k];
+            require(!(s.cell && j < 0), "contact " + std::to_string(k) + " is with a wall in a periodic cell");
             require(i >= 0 && i < n && j >= -4 && j < n && i != j,
                     "contact " + std::to_string(k) + " joins " + std::to_string(i) + " and " + std::to_string(j) +
                       ", not two of its " + std::to_string(n) + " bodies or a body and a wall (-1..-4)");
@@ -337,6 +348,9 @@ namespace softpack
       file.set_attribute<double>("density", density);
       file.write_dataset("domain",
                          std::vector<double>{domain.x_min, domain.x_max, domain.y_min, domain.y_max});
+      if (const PeriodicCell *c = state.cell)
+        file.write_dataset("periodic_cell", std::vector<double>{c->a_x(), c->a_y(), c->b_x(), c->b_y(),
+                                                                c->origin_x(), c->origin_y()});
 
       auto bodies = file.create_group("bodies");
       write(bodies, "x", d.x);

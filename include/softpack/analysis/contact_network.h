@@ -1,5 +1,6 @@
 #pragma once
 
+#include <softpack/analysis/periodic_box.h>
 #include <softpack/scene/domain.h>
 
 #include <vector>
@@ -32,6 +33,10 @@ namespace softpack
 
     std::vector<Body>    bodies;
     std::vector<Contact> contacts;
-    Domain               domain;
+    Domain               domain;   // the walls, or the periodic box
+    PeriodicBox          periodic; // enabled: body–body branch vectors are minimum images
+
+    /** The area of the domain: of the walls' box, or of the periodic box. */
+    double area() const { return periodic.enabled ? periodic.area() : domain.area(); }
   };
 } // namespace softpack

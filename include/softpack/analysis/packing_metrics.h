@@ -33,7 +33,10 @@ namespace softpack
    */
   PackingMetrics compute_packing_metrics(const ContactNetwork &network, double force_threshold = 0.0);
 
-  /** σ = (1/A) Σ_c ℓ_c ⊗ f_c, ℓ from i to j (to the contact point for a wall). */
+  /**
+   * σ = (1/A) Σ_c ℓ_c ⊗ f_c, ℓ from i to j (to the contact point for a wall; the minimum image in
+   * a periodic box, A then the box's area).
+   */
   std::array<double, 3> love_weber_stress(const ContactNetwork &network);
 
   /** Principal values (major, minor) of a symmetric 2×2 tensor {xx, yy, xy}. */

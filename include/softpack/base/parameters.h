@@ -26,6 +26,23 @@ namespace softpack
     void        parse_parameters(dealii::ParameterHandler &prm);
   };
 
+  /**
+   * @brief What bounds the packing: four rigid walls (the paper's scene) or a periodic cell
+   * (SPEC §9; hard discs only so far).
+   */
+  struct DomainParameters
+  {
+    enum class Boundary
+    {
+      walls,
+      periodic
+    };
+    Boundary boundary = Boundary::walls;
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    void        parse_parameters(dealii::ParameterHandler &prm);
+  };
+
   /** @brief The penalty contact law with Coulomb friction. */
   struct ContactParameters
   {
@@ -192,6 +209,7 @@ namespace softpack
     unsigned int n_threads        = 0; // 0: all cores
 
     ParticleParameters        particles;
+    DomainParameters          domain;
     ContactParameters         contact;
     SoftMaterialParameters    soft_material;
     SoftBodyParameters        soft_bodies;

@@ -26,6 +26,12 @@ namespace softpack
      * The solver turns them into the affine stiffness its stress servo uses.
      */
     std::vector<std::array<double, 2>> stiffness_sums;
+    /**
+     * In a periodic cell only: Σ_p d_x f_x, d_y f_y, d_x f_y, d_y f_x over the pairs, per chunk
+     * like stiffness_sums (d the minimum-image branch from the first disc to the second, f the
+     * force on the second): the contacts' Love–Weber stress times the cell area.
+     */
+    std::vector<std::array<double, 4>> stress_sums;
   };
 
   /**

@@ -29,10 +29,14 @@ namespace softpack
    * @p m_eff the reduced mass, r_i, r_j the radii, and @p xi the pair's tangential history
    * (a length along t, zeroed by the loop when the pair parts). Force::normal (≥ 0, along n) and
    * Force::tangential (along t) act on the second disc.
+   *
+   * In a periodic cell (the list's periodic_cell()) each pair's difference is its minimum image
+   * and the loop also sums the contacts' stress (DiscPairForces::stress_sums); between walls the
+   * loop is the plain one, compiled apart.
    */
-  template <typename Law>
-  void disc_pair_loop(const Law &law, const DiscSystem &discs, NeighbourList &list, const double dt,
-                                       DiscPairForces &out)
+  template <typename Law, bool periodic>
+  void disc_pair_loop_in(const Law &law, const DiscSystem &discs, NeighbourList &list, const double dt,
+                         DiscPairForces &out)
   {
     constexpr std::size_t chunk_size = 512;
     const std::size_t     n_pairs    = list.n_pairs();
@@ -44,12 +48,18 @@ namespace softpack
     // Pair forces, with the affine stiffness summed per chunk (then in chunk order).
     auto &chunk_stiffness = out.stiffness_sums;
     chunk_stiffness.assign(parallel::n_chunks(n_pairs, chunk_size), {{0.0, 0.0}});
+    if constexpr (periodic)
+      out.stress_sums.assign(chunk_stiffness.size(), {{0.0, 0.0, 0.0, 0.0}});
+    const PeriodicCell *cell = list.periodic_cell();
     parallel::for_each_chunk(n_pairs, chunk_size, [&](std::size_t c, std::size_t b, std::size_t e) {
       double kxx = 0, kyy = 0;
+      [[maybe_unused]] double sxx = 0, syy = 0, sxy = 0, syx = 0;
       for (std::size_t p = b; p < e; ++p)
         {
           const std::uint32_t i = list.first[p], j = list.second[p];
-          const double dx = discs.x[j] - discs.x[i], dy = discs.y[j] - discs.y[i];
+          double dx = discs.x[j] - discs.x[i], dy = discs.y[j] - discs.y[i];
+          if constexpr (periodic)
+            cell->minimum_image(dx, dy);
           const double r_sum = discs.radius[i] + discs.radius[j];
           const double d2    = dx * dx + dy * dy;
           if (d2 >= r_sum * r_sum)
@@ -76,9 +86,29 @@ namespace softpack
           const double k = law.relative_stiffness(overlap, discs.radius[i], discs.radius[j]);
           kxx += k * d2 * nx * nx * nx * nx;
           kyy += k * d2 * ny * ny * ny * ny;
+          if constexpr (periodic)
+            {
+              sxx += dx * out.fx[p];
+              syy += dy * out.fy[p];
+              sxy += dx * out.fy[p];
+              syx += dy * out.fx[p];
+            }
         }
       chunk_stiffness[c] = {{kxx, kyy}};
+      if constexpr (periodic)
+        out.stress_sums[c] = {{sxx, syy, sxy, syx}};
     });
+  }
+
+  /** The pair loop of a step (see disc_pair_loop_in): periodic or between walls, as the list is. */
+  template <typename Law>
+  void disc_pair_loop(const Law &law, const DiscSystem &discs, NeighbourList &list, const double dt,
+                      DiscPairForces &out)
+  {
+    if (list.periodic_cell())
+      disc_pair_loop_in<Law, true>(law, discs, list, dt, out);
+    else
+      disc_pair_loop_in<Law, false>(law, discs, list, dt, out);
   }
 
   /**

@@ -2,6 +2,7 @@
 
 #include <softpack/scene/disc_system.h>
 #include <softpack/scene/domain.h>
+#include <softpack/scene/periodic_cell.h>
 
 #include <cstdint>
 #include <string>
@@ -18,6 +19,10 @@ namespace softpack
    * Pairs are kept sorted by (first, second), first < second. The incidence lists give, for each
    * disc, its pairs in increasing order, so that forces are gathered per disc in a fixed order
    * (identical results for any number of threads).
+   *
+   * Between walls, pairs are plain differences. In a periodic cell (set_periodic()), the cell
+   * list wraps across the faces and every distance is a minimum image: the pair loops ask
+   * periodic_cell() and take the minimum image of each pair's difference.
    */
   class NeighbourList
   {
@@ -27,7 +32,18 @@ namespace softpack
     std::vector<std::uint32_t> incidence_offset; // size N+1
     std::vector<std::uint32_t> incidence;        // 2·pair + (disc is the pair's second)
 
-    /** Builds the list for the current positions, keeping the history of pairs that persist. */
+    /**
+     * Makes the list periodic in @p cell (before the first build; the caller keeps the cell and
+     * strains it in place). Throws InputError at a build if the cell is narrower than twice the
+     * largest pair distance (the minimum image would be ambiguous).
+     */
+    void set_periodic(const PeriodicCell *cell) { periodic = cell; }
+    const PeriodicCell *periodic_cell() const { return periodic; }
+
+    /**
+     * Builds the list for the current positions, keeping the history of pairs that persist;
+     * @p domain is ignored in a periodic cell.
+     */
     void build(const DiscSystem &discs, const Domain &domain, double skin);
 
     /**
@@ -50,6 +66,14 @@ namespace softpack
     void load(const StateArchive &c, const std::string &prefix);
 
   private:
+    /** The candidate pairs (i < j, sorted) from a cell list over the walls' box. */
+    void walled_candidates(const DiscSystem &discs, const Domain &domain, std::vector<std::uint32_t> &new_first,
+                           std::vector<std::uint32_t> &new_second) const;
+    /** The candidate pairs (i < j, sorted) from a cell list over the periodic cell. */
+    void periodic_candidates(const DiscSystem &discs, std::vector<std::uint32_t> &new_first,
+                             std::vector<std::uint32_t> &new_second) const;
+
+    const PeriodicCell *periodic = nullptr;
     std::vector<double> x_ref, y_ref; // positions at the last build, strained affinely since
     double              skin_length     = 0;
     double              cutoff          = 0; // largest pair distance of the list

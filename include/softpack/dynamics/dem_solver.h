@@ -7,6 +7,7 @@
 #include <softpack/dynamics/packing_solver.h>
 #include <softpack/scene/disc_system.h>
 #include <softpack/scene/domain.h>
+#include <softpack/scene/periodic_cell.h>
 
 #include <array>
 #include <memory>
@@ -14,15 +15,23 @@
 
 namespace softpack
 {
+  struct AffineStep;
+
   /**
-   * @brief Explicit DEM of rigid discs between four walls: velocity Verlet, forces from the
-   * contact law through a Verlet list, and an optional affine strain of the whole scene per step.
+   * @brief Explicit DEM of rigid discs between four walls or in a periodic cell: velocity Verlet,
+   * forces from the contact law through a Verlet list, and an optional affine strain of the whole
+   * scene per step.
    *
    * The disc–disc forces come from a DiscContactLaw (Hookean, from @p law, unless
    * set_disc_contact_law() chose another); the walls are the linear penalty of @p law.
    *
    * Velocities are peculiar velocities (relative to the affine flow), as with LAMMPS' `remap x`:
    * the affine strain moves positions and walls, not velocities.
+   *
+   * In a periodic cell (set_periodic_cell()) there are no walls: pairs interact by their minimum
+   * image, the discs are wrapped into the cell after every move, the affine strain scales the
+   * cell, and the "wall" stresses the servo reads are the contacts' Love–Weber stress over the
+   * cell area (SPEC §9). The Domain is then kept as the cell's bounding box.
    */
   class DemSolver : public PackingSolver
   {
@@ -41,6 +50,13 @@ namespace softpack
     void set_disc_contact_law(std::unique_ptr<DiscContactLaw> disc_law);
 
     const DiscContactLaw &disc_contact_law() const { return *pair_law; }
+
+    /**
+     * Makes the scene periodic in @p cell (before initialise() or load(); the caller owns it and
+     * the solver strains it in place); the Domain becomes the cell's bounding box.
+     */
+    void set_periodic_cell(PeriodicCell &cell);
+    const PeriodicCell *periodic_cell() const override { return cell; }
 
     /** Builds the neighbour list and the forces of the initial state. */
     void initialise();
@@ -61,7 +77,10 @@ namespace softpack
     /** Sum of the normal forces on each wall (left, right, bottom, top), from the last step. */
     const std::array<double, 4> &wall_forces() const { return wall_force; }
 
-    /** σ_xx, σ_yy from the walls: mean wall force per unit wall length. */
+    /**
+     * σ_xx, σ_yy from the walls: mean wall force per unit wall length; in a periodic cell, the
+     * contacts' stress (compression positive).
+     */
     double wall_stress_xx() const override;
     double wall_stress_yy() const override;
 
@@ -99,6 +118,10 @@ namespace softpack
 
   private:
     void compute_forces();
+    /** The affine strain of a step or of a gas scaling: positions, and walls or cell. */
+    void apply(const AffineStep &affine);
+    /** Each disc back into the periodic cell (a no-op between walls). */
+    void wrap_into_cell();
 
     DiscSystem &discs;
     Domain &    domain;
@@ -114,5 +137,7 @@ namespace softpack
     std::vector<double> pair_fx, pair_fy, pair_tq_first, pair_tq_second;
     std::array<double, 4> wall_force{};
     std::array<double, 2> stiffness{};
+    PeriodicCell *        cell = nullptr;
+    std::array<double, 3> contact_stress{}; // σ_xx, σ_yy, σ_xy of the pairs, periodic cells only
   };
 } // namespace softpack

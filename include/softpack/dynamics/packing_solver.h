@@ -12,6 +12,7 @@
 namespace softpack
 {
   class StateArchive;
+  class PeriodicCell;
 
   /** @brief What a packing with soft bodies measures of them (none for hard discs). */
   struct SoftBodyMeasures
@@ -37,7 +38,10 @@ namespace softpack
     virtual void   step(double strain_rate_x, double strain_rate_y) = 0;
     virtual double time_step() const = 0;
 
-    /** σ_xx, σ_yy from the walls: mean wall force per unit wall length. */
+    /**
+     * σ_xx, σ_yy from the walls: mean wall force per unit wall length; in a periodic cell, from
+     * the contacts (Love–Weber over the cell area): what the servo and the criterion read.
+     */
     virtual double wall_stress_xx() const = 0;
     virtual double wall_stress_yy() const = 0;
     /** Affine stiffnesses dσ_xx/dε_x, dσ_yy/dε_y (for the stress servo). */
@@ -47,6 +51,8 @@ namespace softpack
     /** The bodies (a soft one by its mass centroid, mean velocity and reference radius) and the walls. */
     virtual const DiscSystem &bodies() const = 0;
     virtual const Domain &    walls() const  = 0;
+    /** The periodic cell, or null between walls (then walls() are walls; else its bounding box). */
+    virtual const PeriodicCell *periodic_cell() const { return nullptr; }
 
     /** Kinetic energy of each body. */
     virtual std::vector<double> kinetic_energies() const = 0;

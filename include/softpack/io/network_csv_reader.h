@@ -21,6 +21,12 @@ namespace softpack
    * periodic box, else the bounding box of the wall contact points on each side that has
    * any (and of the discs, x ± r, on a side without).
    */
+  /**
+   * The periodic box `softpack export` writes beside a periodic network (box.csv: one header
+   * line `lx,ly,x0,y0` and one row); throws InputError naming the file if it is not that.
+   */
+  PeriodicBox read_periodic_box_csv(const std::string &file);
+
   ContactNetwork read_network_csv(const std::string &particles_file,
                                   const std::string &contacts_file,
                                   const PeriodicBox &periodic = {},

@@ -13,6 +13,8 @@ namespace softpack
    * @brief ParaView output: per frame a VTU of the particles (points with radius, velocity,
    * spin, soft flag: show them with a Glyph filter scaled by radius) and a VTU of the contact
    * network (a line per contact with its normal force), listed in particles.pvd and contacts.pvd.
+   * In a periodic box the discs are where they are (wrapped into the cell) and a contact across a
+   * face is drawn from the first disc to the second's image beside it.
    * Written through deal.II's DataOutBase.
    */
   class ParaViewWriter

@@ -4,8 +4,10 @@
 #include <softpack/scene/disc_system.h>
 #include <softpack/scene/domain.h>
 #include <softpack/scene/packing_state.h>
+#include <softpack/scene/periodic_cell.h>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,7 +21,8 @@ namespace softpack
   struct Snapshot
   {
     DiscSystem     discs; // positions, velocities, radii, soft flags (masses from density)
-    Domain         domain;
+    Domain         domain; // the walls, or the periodic cell's bounding box
+    std::optional<PeriodicCell> cell; // dataset 'periodic_cell': a_x, a_y, b_x, b_y, x0, y0
     ContactNetwork network;
     std::vector<std::uint32_t> history_first, history_second;
     std::vector<double>        history;
@@ -31,7 +34,8 @@ namespace softpack
 
   /**
    * Writes a packing's state (bodies, walls, loaded disc–disc springs, soft nodes if any) and its
-   * contact network, atomically: to PATH.tmp, then renamed. The per-node springs of a mixture are
+   * contact network, atomically: to PATH.tmp, then renamed. A periodic state adds its cell
+   * (dataset `periodic_cell`: the edge vectors a, b and the origin); a walled one has none. The per-node springs of a mixture are
    * not saved: a mixture cannot start from a final.h5; an interrupted one resumes from its
    * checkpoint.h5.
    */
@@ -48,7 +52,9 @@ namespace softpack
    * not a complete softpack snapshot: an attribute or dataset missing or of another type or
    * length, a value that is not finite (a radius or area not positive, a body outside its
    * domain, a domain without area), a contact or tangential history that names a body it does not
-   * hold, a pair of bodies (or a body and a wall) in two contacts.
+   * hold, a pair of bodies (or a body and a wall) in two contacts, a periodic cell that is not six
+   * finite numbers with det h > 0 or that has wall contacts. The network of a periodic snapshot
+   * carries its box (ContactNetwork::periodic; rectangular cells only so far).
    */
   Snapshot read_snapshot(const std::string &path);
 } // namespace softpack

@@ -2,6 +2,7 @@
 
 #include <softpack/scene/disc_system.h>
 #include <softpack/scene/domain.h>
+#include <softpack/scene/periodic_cell.h>
 
 #include <cstdint>
 #include <vector>
@@ -19,8 +20,8 @@ namespace softpack
   /**
    * @brief A view of a packing's state for a snapshot: the bodies (soft ones by their mass
    * centroid, mean velocity and reference radius), the walls, the loaded tangential springs of
-   * disc–disc pairs, and the soft nodes (empty without soft bodies). A solver hands it out; io/
-   * writes it.
+   * disc–disc pairs, the soft nodes (empty without soft bodies), and the periodic cell (null
+   * between walls; then `domain` is its bounding box). A solver hands it out; io/ writes it.
    */
   struct PackingState
   {
@@ -29,5 +30,6 @@ namespace softpack
     std::vector<std::uint32_t> history_first, history_second;
     std::vector<double>        history;
     SoftNodeState              nodes;
+    const PeriodicCell *       cell = nullptr;
   };
 } // namespace softpack
