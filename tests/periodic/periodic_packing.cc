@@ -160,6 +160,22 @@ int main()
   for (const char *key : {"n_cells", "mean_cell_order", "z", "euler_residual", "phi", "gamma_alpha", "coaxiality_S"})
     check(("  CSV against snapshot: " + std::string(key)).c_str(),
           json_value("csv/analysis.json", key) - json_value("packing/analysis.json", key), 0, 1e-8);
+
+  // The jammed state as the start of another run: the same cell, still jammed at the first check.
+  std::printf("# the jammed packing as Compression/Initial state\n");
+  const std::string from = "subsection Compression\n set Initial state = packing/final.h5\nend\n";
+  check("softpack run from final.h5 exits with 0", run_softpack("run " + prm("restarted", 150, from), text), 0, 0);
+  check("  jammed", json_value("restarted/summary.json", "jammed"), 1, 0);
+  check("  steps taken (at most one check interval)",
+        json_value("restarted/summary.json", "steps") - json_value(summary, "steps") <= 100, 1, 0);
+  check("  phi unchanged (|difference| < 1e-6)",
+        std::abs(json_value("restarted/summary.json", "phi") - json_value(summary, "phi")) < 1e-6, 1, 0);
+  // A periodic snapshot is not a walled start, nor the other way round: one line, exit 2.
+  const int walls_code = run_softpack("run " + prm("walls_from_periodic", 150, from + "subsection Domain\n set Boundary = walls\nend\n"), text);
+  std::printf("%s", text.c_str());
+  check("  Boundary = walls from a periodic snapshot: exit 2", walls_code, 2, 0);
+  check("  ... and nothing written", std::filesystem::exists("walls_from_periodic"), 0, 0);
+
   std::printf("euler_residual %.6f, mean cell order %.6f, z %.6f\n", json_value("packing/analysis.json", "euler_residual"),
               json_value("packing/analysis.json", "mean_cell_order"), json_value("packing/analysis.json", "z"));
   return softpack_tests::report();
