@@ -122,7 +122,7 @@ namespace softpack
   {
     // Pair forces from the disc–disc law: one virtual call per step, the law inlined in its
     // pair loop (disc_pair_loop.h); the affine stiffness in partial sums per chunk of pairs.
-    DiscPairForces pairs{pair_fx, pair_fy, pair_tq_first, pair_tq_second, {}};
+    DiscPairForces pairs{pair_fx, pair_fy, pair_tq_first, pair_tq_second, {}, {}};
     pair_law->pair_forces(discs, list, dt, pairs);
     const auto &chunk_stiffness = pairs.stiffness_sums;
 

@@ -53,7 +53,7 @@ namespace softpack
     {
       double sa, sb;
       fractional(dx, dy, sa, sb);
-      const double na = std::nearbyint(sa), nb = std::nearbyint(sb);
+      const double na = nearest_integer(sa), nb = nearest_integer(sb);
       dx -= h00 * na + h01 * nb;
       dy -= h10 * na + h11 * nb;
     }
@@ -81,6 +81,15 @@ namespace softpack
 
   private:
     void invert();
+
+    // std::nearbyint, without its library call in the common case: differences of two points in
+    // the cell have |s| < 1 (ties go to 0 in both).
+    static double nearest_integer(const double s)
+    {
+      if (std::abs(s) < 1.5)
+        return double(int(s > 0.5) - int(s < -0.5));
+      return std::nearbyint(s);
+    }
 
     double h00 = 1, h10 = 0, h01 = 0, h11 = 1; // h = [a b]
     double x0 = 0, y0 = 0;
