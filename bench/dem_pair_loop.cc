@@ -118,7 +118,7 @@ int main(int argc, char **argv)
     for (int variant = 0; variant < 3; ++variant)
       {
         list.history = history0;
-        DiscPairForces out{gx, gy, u1, u2, {}};
+        DiscPairForces out{gx, gy, u1, u2, {}, {}};
         const auto     start = std::chrono::steady_clock::now();
         for (int c = 0; c < calls; ++c)
           if (variant == 0)
@@ -132,7 +132,7 @@ int main(int argc, char **argv)
   inline_loop(law, s.discs, list, dt, fx, fy, t1, t2, ks);
   const auto h_inline = list.history;
   list.history        = history0;
-  DiscPairForces out{gx, gy, u1, u2, {}};
+  DiscPairForces out{gx, gy, u1, u2, {}, {}};
   hookean->pair_forces(s.discs, list, dt, out);
   const bool same = fx == gx && fy == gy && t1 == u1 && t2 == u2 && ks == out.stiffness_sums && h_inline == list.history;
   const char *names[3] = {"inline (before)", "DiscContactLaw Hookean (after)", "DiscContactLaw Hertz-Mindlin"};

@@ -88,7 +88,7 @@ namespace softpack
                       "checkpoints, and its network analysed as periodic (no wall cells). Hard discs "
                       "only so far (Soft fraction = 0, Scene = isotropic compression); the cell must stay "
                       "wider than twice (largest diameter + Neighbour skin), so it needs enough particles "
-                      "(a few dozen).");
+                      "(about a dozen at the defaults; fewer are refused at the start).");
     prm.leave_subsection();
   }
 

@@ -4,7 +4,9 @@
 // between far walls; forces, torques, relative motion and the contacts' stress must agree to
 // round-off (inside the cell: bit for bit with the walled solver). Also: the discs stay wrapped
 // in the cell, the network carries the box, the stress the servo reads is the network's
-// Love–Weber stress, and a cell narrower than twice the pair cutoff is refused.
+// Love–Weber stress, a cell narrower than twice the pair cutoff is refused, and a sheared cell
+// (the minimum image by fractional coordinates: what simple shear will need) gives the same
+// contact across its top face.
 #include <softpack/analysis/packing_metrics.h>
 #include <softpack/base/input_error.h>
 #include <softpack/contact/contact_law.h>
@@ -48,7 +50,8 @@ namespace
     PeriodicCell               cell;
     std::unique_ptr<DemSolver> solver;
 
-    Pair(const double mx, const double my, const bool periodic)
+    /** @p shear: b = (shear·side, side), a sheared cell (what simple shear will make of it). */
+    Pair(const double mx, const double my, const bool periodic, const double shear = 0)
     {
       discs.resize(2);
       discs.set_disc(0, r, 2500);
@@ -65,7 +68,7 @@ namespace
       solver = std::make_unique<DemSolver>(discs, domain, l, 0.0, ts.step, skin);
       if (periodic)
         {
-          cell = PeriodicCell::rectangle(domain);
+          cell = shear == 0 ? PeriodicCell::rectangle(domain) : PeriodicCell(side, 0, shear * side, side, 0, 0);
           solver->set_periodic_cell(cell);
         }
       solver->initialise();
@@ -101,12 +104,16 @@ namespace
     return diff / scale;
   }
 
+  // Both discs at fractional coordinates in [0, 1)².
   bool inside(const Pair &p)
   {
     bool ok = true;
     for (unsigned int i = 0; i < 2; ++i)
-      ok = ok && p.discs.x[i] >= p.cell.origin_x() && p.discs.x[i] < p.cell.origin_x() + p.cell.a_x() &&
-           p.discs.y[i] >= p.cell.origin_y() && p.discs.y[i] < p.cell.origin_y() + p.cell.b_y();
+      {
+        double sa, sb;
+        p.cell.fractional(p.discs.x[i] - p.cell.origin_x(), p.discs.y[i] - p.cell.origin_y(), sa, sb);
+        ok = ok && sa >= 0 && sa < 1 && sb >= 0 && sb < 1;
+      }
     return ok;
   }
 } // namespace
@@ -164,6 +171,21 @@ int main()
       check((w + "Love-Weber of the network xx / the servo's stress").c_str(), lw[0] / p->solver->wall_stress_xx(), 1, 1e-12);
       check((w + "Love-Weber of the network yy / the servo's stress").c_str(), lw[1] / p->solver->wall_stress_yy(), 1, 1e-12);
     }
+  std::printf("# A sheared cell, b = (0.3 side, side): the pair across its top face, the image shifted by b\n");
+  {
+    Pair sheared(0.65 * side, side, true, 0.3), inside_again(0.5 * side, 0.5 * side, true);
+    check("the pair is in the list", sheared.solver->neighbours().n_pairs(), 1, 0);
+    sheared.steps(n);
+    inside_again.steps(n);
+    check("|forces and torques - rectangle, inside| / force < 1e-9", force_difference(sheared, inside_again) < 1e-9, 1, 0);
+    const auto b = sheared.branch(), c = inside_again.branch();
+    check("|branch vector - rectangle, inside| / r < 1e-12", std::hypot(b[0] - c[0], b[1] - c[1]) / r < 1e-12, 1, 0);
+    check("stress_xx / rectangle, inside", sheared.solver->wall_stress_xx() / inside_again.solver->wall_stress_xx(), 1, 1e-9);
+    check("both discs wrapped into the sheared cell", inside(sheared), 1, 0);
+    check("b_x after the compression / (0.3 side (1 - 20 dt)^n)",
+          sheared.cell.b_x() / (0.3 * side * std::pow(1 - 20.0 * sheared.solver->time_step(), n)), 1, 1e-12);
+  }
+
   std::printf("# Compression positive: a compressed contact gives sigma_xx, sigma_yy > 0\n");
   check("sigma_xx > 0 and sigma_yy > 0", middle.solver->wall_stress_xx() > 0 && middle.solver->wall_stress_yy() > 0, 1, 0);
 
