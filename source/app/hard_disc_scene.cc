@@ -26,7 +26,7 @@ namespace softpack
       explicit HardDiscScene(const Parameters &p)
       {
         if (p.compression.initial_state.empty())
-          generate_random_gas(p.particles, discs, domain);
+          generate_random_gas(p.particles, discs, domain, p.domain.boundary == DomainParameters::Boundary::periodic);
         else
           {
             saved  = read_snapshot(p.compression.initial_state);
@@ -64,8 +64,8 @@ namespace softpack
                            (saved.cell ? "periodic" : "walls"));
         if (periodic)
           {
-            // A random gas starts in the square it was placed in (no disc reaches its edges, so no
-            // pair overlaps across a face either); a saved state in its own cell.
+            // A random gas starts in the square it was placed in, periodic already; a saved state
+            // in its own cell.
             cell = saved.cell ? *saved.cell : PeriodicCell::rectangle(domain);
             check_cell_size(p);
             dem->set_periodic_cell(cell);

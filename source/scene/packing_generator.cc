@@ -9,7 +9,7 @@
 
 namespace softpack
 {
-  void generate_random_gas(const ParticleParameters &p, DiscSystem &discs, Domain &domain)
+  void generate_random_gas(const ParticleParameters &p, DiscSystem &discs, Domain &domain, const bool periodic)
   {
     const std::size_t n = p.n_particles;
     std::mt19937_64   rng(p.seed);
@@ -42,17 +42,25 @@ namespace softpack
         bool         placed = false;
         for (std::size_t t = 0; t < max_tries && !placed; ++t)
           {
-            const double x  = r + (side - 2 * r) * unit(rng);
-            const double y  = r + (side - 2 * r) * unit(rng);
+            const double x  = periodic ? side * unit(rng) : r + (side - 2 * r) * unit(rng);
+            const double y  = periodic ? side * unit(rng) : r + (side - 2 * r) * unit(rng);
             const int    cx = std::min(n_cells - 1, static_cast<int>(x / cell));
             const int    cy = std::min(n_cells - 1, static_cast<int>(y / cell));
             bool         free = true;
-            for (int a = std::max(0, cx - 1); a <= std::min(n_cells - 1, cx + 1) && free; ++a)
-              for (int b = std::max(0, cy - 1); b <= std::min(n_cells - 1, cy + 1) && free; ++b)
-                for (const std::size_t j : grid[a * n_cells + b])
+            // Between walls the 3 × 3 cells around (cx, cy) that exist; periodic, all nine, wrapped
+            // (a cell met twice in a small grid is only checked twice).
+            const int lo = periodic ? -1 : 0, hi = periodic ? n_cells : n_cells - 1;
+            for (int a = std::max(lo, cx - 1); a <= std::min(hi, cx + 1) && free; ++a)
+              for (int b = std::max(lo, cy - 1); b <= std::min(hi, cy + 1) && free; ++b)
+                for (const std::size_t j : grid[((a + n_cells) % n_cells) * n_cells + (b + n_cells) % n_cells])
                   {
-                    const double dx = x - discs.x[j], dy = y - discs.y[j];
-                    const double s  = r + discs.radius[j];
+                    double dx = x - discs.x[j], dy = y - discs.y[j];
+                    if (periodic)
+                      {
+                        dx -= side * std::round(dx / side);
+                        dy -= side * std::round(dy / side);
+                      }
+                    const double s = r + discs.radius[j];
                     if (dx * dx + dy * dy < s * s)
                       {
                         free = false;
