@@ -56,7 +56,9 @@ namespace softpack
     /**
      * Forces of every pair of @p list at the discs' current state (overwriting @p out, resized
      * to the pairs), updating the tangential history of each pair (and zeroing it for a pair
-     * out of contact). Results must not depend on the number of threads.
+     * out of contact). Results must not depend on the number of threads. In a periodic cell
+     * (@p list's periodic_cell() set) pair differences are minimum images and
+     * DiscPairForces::stress_sums must be filled: disc_pair_loop() does both.
      */
     virtual void pair_forces(const DiscSystem &discs, NeighbourList &list, double time_step,
                              DiscPairForces &out) const = 0;
