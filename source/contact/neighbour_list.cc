@@ -208,10 +208,9 @@ namespace softpack
     double max_d2 = 0;
     for (std::size_t i = 0; i < discs.size(); ++i)
       {
-        double dx = discs.x[i] - x_ref[i], dy = discs.y[i] - y_ref[i];
-        if (periodic) // a disc wrapped across a face has moved by its minimum image
-          periodic->minimum_image(dx, dy);
-        max_d2 = std::max(max_d2, dx * dx + dy * dy);
+        // A disc wrapped across a face had its reference moved with it (shift_reference).
+        const double dx = discs.x[i] - x_ref[i], dy = discs.y[i] - y_ref[i];
+        max_d2          = std::max(max_d2, dx * dx + dy * dy);
       }
     return 2 * std::sqrt(max_d2) + affine_strain * cutoff > skin_length;
   }

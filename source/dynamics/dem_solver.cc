@@ -104,7 +104,12 @@ namespace softpack
       return;
     parallel::for_each_chunk(discs.size(), chunk_size, [&](std::size_t, std::size_t b, std::size_t e) {
       for (std::size_t i = b; i < e; ++i)
-        cell->wrap(discs.x[i], discs.y[i]);
+        {
+          const double x = discs.x[i], y = discs.y[i];
+          cell->wrap(discs.x[i], discs.y[i]);
+          if (discs.x[i] != x || discs.y[i] != y) // the list measures displacements from a reference: move it too
+            list.shift_reference(i, discs.x[i] - x, discs.y[i] - y);
+        }
     });
   }
 

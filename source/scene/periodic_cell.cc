@@ -38,7 +38,8 @@ namespace softpack
     i11 = h00 / det;
     i01 = h01 == 0 ? 0.0 : -h01 / det;
     i10 = h10 == 0 ? 0.0 : -h10 / det;
-    if (rectangular())
+    diagonal = rectangular();
+    if (diagonal)
       {
         i00 = 1 / h00;
         i11 = 1 / h11;

@@ -50,8 +50,11 @@ namespace softpack
     chunk_stiffness.assign(parallel::n_chunks(n_pairs, chunk_size), {{0.0, 0.0}});
     if constexpr (periodic)
       out.stress_sums.assign(chunk_stiffness.size(), {{0.0, 0.0, 0.0, 0.0}});
-    const PeriodicCell *cell = list.periodic_cell();
+    const PeriodicCell cell_of_list = list.periodic_cell() ? *list.periodic_cell() : PeriodicCell();
     parallel::for_each_chunk(n_pairs, chunk_size, [&](std::size_t c, std::size_t b, std::size_t e) {
+      // A copy of the cell local to the chunk, which no store to the force arrays can alias:
+      // its numbers stay in registers.
+      const PeriodicCell cell = cell_of_list;
       double kxx = 0, kyy = 0;
       [[maybe_unused]] double sxx = 0, syy = 0, sxy = 0, syx = 0;
       for (std::size_t p = b; p < e; ++p)
@@ -59,7 +62,7 @@ namespace softpack
           const std::uint32_t i = list.first[p], j = list.second[p];
           double dx = discs.x[j] - discs.x[i], dy = discs.y[j] - discs.y[i];
           if constexpr (periodic)
-            cell->minimum_image(dx, dy);
+            cell.minimum_image(dx, dy);
           const double r_sum = discs.radius[i] + discs.radius[j];
           const double d2    = dx * dx + dy * dy;
           if (d2 >= r_sum * r_sum)

@@ -52,6 +52,19 @@ namespace softpack
      */
     bool needs_rebuild(const DiscSystem &discs) const;
 
+    /**
+     * Moves disc @p i's reference position by (s_x, s_y): what wrapping it into the periodic cell
+     * moved it by, so that the displacement since the build stays the true one.
+     */
+    void shift_reference(const std::size_t i, const double s_x, const double s_y)
+    {
+      if (i < x_ref.size())
+        {
+          x_ref[i] += s_x;
+          y_ref[i] += s_y;
+        }
+    }
+
     /** Records an affine strain of the positions about (c_x, c_y): scale factors s_x, s_y. */
     void apply_affine(double s_x, double s_y, double c_x, double c_y);
 

@@ -51,6 +51,12 @@ namespace softpack
     /** Replaces a difference vector by its minimum image (fractional parts in [−½, ½]). */
     void minimum_image(double &dx, double &dy) const
     {
+      if (diagonal) // the same bits as below, without the products by the zeros
+        {
+          dx -= h00 * nearest_integer(i00 * dx);
+          dy -= h11 * nearest_integer(i11 * dy);
+          return;
+        }
       double sa, sb;
       fractional(dx, dy, sa, sb);
       const double na = nearest_integer(sa), nb = nearest_integer(sb);
@@ -94,5 +100,6 @@ namespace softpack
     double h00 = 1, h10 = 0, h01 = 0, h11 = 1; // h = [a b]
     double x0 = 0, y0 = 0;
     double i00 = 1, i01 = 0, i10 = 0, i11 = 1; // h⁻¹
+    bool   diagonal = true;                     // h diagonal: rectangular()
   };
 } // namespace softpack
