@@ -26,6 +26,12 @@ namespace softpack
      * The solver turns them into the affine stiffness its stress servo uses.
      */
     std::vector<std::array<double, 2>> stiffness_sums;
+    /**
+     * In a periodic cell only: Σ_p d_x f_x, d_y f_y, d_x f_y, d_y f_x over the pairs, per chunk
+     * like stiffness_sums (d the minimum-image branch from the first disc to the second, f the
+     * force on the second): the contacts' Love–Weber stress times the cell area.
+     */
+    std::vector<std::array<double, 4>> stress_sums;
   };
 
   /**
@@ -50,7 +56,9 @@ namespace softpack
     /**
      * Forces of every pair of @p list at the discs' current state (overwriting @p out, resized
      * to the pairs), updating the tangential history of each pair (and zeroing it for a pair
-     * out of contact). Results must not depend on the number of threads.
+     * out of contact). Results must not depend on the number of threads. In a periodic cell
+     * (@p list's periodic_cell() set) pair differences are minimum images and
+     * DiscPairForces::stress_sums must be filled: disc_pair_loop() does both.
      */
     virtual void pair_forces(const DiscSystem &discs, NeighbourList &list, double time_step,
                              DiscPairForces &out) const = 0;
