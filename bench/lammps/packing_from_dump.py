@@ -4,8 +4,8 @@
 usage: packing_from_dump.py DIR        (DIR/final.dump and DIR/contacts.dump; prints one JSON line)
 
 SPEC §3's definitions, as softpack computes them: rattlers are removed repeatedly while a disc
-has fewer than two contacts (a wall contact would count as one; a periodic box has none), z is
-the mean number of contacts of the rest, eta = N_r/N, phi = sum(pi r^2)/(lx ly). A contact is a
+has fewer than two contacts (a wall contact counts as one: a walled box's dump says "ff"), z is
+the mean number of contacts of the rest (wall contacts included), eta = N_r/N, phi = sum(pi r^2)/(lx ly). A contact is a
 pair of the final state that overlaps (dist < r_i + r_j): at rest every such pair carries force.
 stdlib only.
 """
@@ -35,12 +35,16 @@ def main():
     atoms = read_items(os.path.join(d, "final.dump"))
     box_key = next(k for k in atoms if k.startswith("BOX BOUNDS"))
     (xlo, xhi), (ylo, yhi) = [tuple(map(float, b[:2])) for b in atoms[box_key][:2]]
+    walled = "ff" in box_key.split()[2:4]  # "BOX BOUNDS ff ff pp": compress.in's walls at the box faces
     atom_key = next(k for k in atoms if k.startswith("ATOMS"))
     cols = atom_key.split()[1:]
-    radius = {}
+    radius, walls = {}, {}
     for row in atoms[atom_key]:
         r = dict(zip(cols, row))
-        radius[int(r["id"])] = float(r["radius"])
+        i, x, y, rad = int(r["id"]), float(r["x"]), float(r["y"]), float(r["radius"])
+        radius[i] = rad
+        # a wall contact (walls.in: a disc overlapping a face) counts as one contact
+        walls[i] = sum(rad > gap for gap in (x - xlo, xhi - x, y - ylo, yhi - y)) if walled else 0
     contacts = read_items(os.path.join(d, "contacts.dump"))
     ent_key = next(k for k in contacts if k.startswith("ENTRIES"))
     neighbours = {i: set() for i in radius}
@@ -51,11 +55,12 @@ def main():
             neighbours[j].add(i)
     alive = set(radius)
     while True:
-        drop = {i for i in alive if len(neighbours[i] & alive) < 2}
+        drop = {i for i in alive if len(neighbours[i] & alive) + walls[i] < 2}
         if not drop:
             break
         alive -= drop
-    n_contacts = sum(len(neighbours[i] & alive) for i in alive) / 2
+    # z: contacts per non-rattler, a wall contact counted once for its disc
+    n_contacts = sum(len(neighbours[i] & alive) for i in alive) / 2 + sum(walls[i] for i in alive) / 2
     area = (xhi - xlo) * (yhi - ylo)
     out = {"N": len(radius), "phi": sum(math.pi * r * r for r in radius.values()) / area,
            "z": 2 * n_contacts / len(alive) if alive else None, "eta": 1 - len(alive) / len(radius),
