@@ -33,6 +33,23 @@ namespace softpack
           incidence[fill[second[p]]++] = 2 * p + 1;
         }
     }
+
+    /**
+     * The discs sorted by bin (a counting sort, stable in disc order): on return @p start[c] ..
+     * @p start[c + 1] index the discs of bin c in @p members. @p bin_of holds each disc's bin.
+     */
+    void sort_into_bins(const std::vector<std::uint32_t> &bin_of, std::vector<std::uint32_t> &start,
+                        std::vector<std::uint32_t> &members)
+    {
+      for (const std::uint32_t c : bin_of)
+        ++start[c + 1];
+      for (std::size_t c = 1; c < start.size(); ++c)
+        start[c] += start[c - 1];
+      members.assign(bin_of.size(), 0);
+      std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+      for (std::size_t i = 0; i < bin_of.size(); ++i)
+        members[fill[bin_of[i]]++] = i;
+    }
   } // namespace
 
   void NeighbourList::walled_candidates(const DiscSystem &discs, const Domain &domain,
@@ -50,17 +67,10 @@ namespace softpack
       const int cy = std::clamp(static_cast<int>((discs.y[i] - domain.y_min) / hy), 0, ny - 1);
       return cy * nx + cx;
     };
-    std::vector<std::uint32_t> cell_start(static_cast<std::size_t>(nx) * ny + 1, 0), cell_of_disc(n);
+    std::vector<std::uint32_t> cell_start(static_cast<std::size_t>(nx) * ny + 1, 0), cell_of_disc(n), cell_discs;
     for (std::size_t i = 0; i < n; ++i)
-      ++cell_start[(cell_of_disc[i] = cell_of(i)) + 1];
-    for (std::size_t c = 1; c < cell_start.size(); ++c)
-      cell_start[c] += cell_start[c - 1];
-    std::vector<std::uint32_t> cell_discs(n);
-    {
-      std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
-      for (std::size_t i = 0; i < n; ++i)
-        cell_discs[fill[cell_of_disc[i]]++] = i;
-    }
+      cell_of_disc[i] = cell_of(i);
+    sort_into_bins(cell_of_disc, cell_start, cell_discs);
 
     std::vector<std::uint32_t> candidates;
     for (std::size_t i = 0; i < n; ++i)
@@ -157,16 +167,10 @@ namespace softpack
         sb -= std::floor(sb);
         const int a = std::clamp(static_cast<int>(sa * na), 0, na - 1);
         const int b = std::clamp(static_cast<int>(sb * nb), 0, nb - 1);
-        ++bin_start[(bin_of[i] = b * na + a) + 1];
+        bin_of[i]   = b * na + a;
       }
-    for (std::size_t c = 1; c < bin_start.size(); ++c)
-      bin_start[c] += bin_start[c - 1];
-    std::vector<std::uint32_t> bin_discs(n);
-    {
-      std::vector<std::uint32_t> fill(bin_start.begin(), bin_start.end() - 1);
-      for (std::size_t i = 0; i < n; ++i)
-        bin_discs[fill[bin_of[i]]++] = i;
-    }
+    std::vector<std::uint32_t> bin_discs;
+    sort_into_bins(bin_of, bin_start, bin_discs);
 
     std::vector<std::uint32_t> candidates;
     std::vector<int>           stencil;

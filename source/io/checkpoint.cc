@@ -43,24 +43,38 @@ namespace softpack
       std::uint64_t h = 14695981039346656037ull;
     };
 
+    /** A root attribute opened with its type and dataspace (each -1 where HDF5 cannot), closed on exit. */
+    struct OpenAttribute
+    {
+      OpenAttribute(const hid_t file, const char *name)
+        : a(H5Aopen(file, name, H5P_DEFAULT))
+        , t(a >= 0 ? H5Aget_type(a) : -1)
+        , space(a >= 0 ? H5Aget_space(a) : -1)
+      {}
+      ~OpenAttribute()
+      {
+        if (t >= 0)
+          H5Tclose(t);
+        if (space >= 0)
+          H5Sclose(space);
+        if (a >= 0)
+          H5Aclose(a);
+      }
+      OpenAttribute(const OpenAttribute &) = delete;
+      OpenAttribute &operator=(const OpenAttribute &) = delete;
+      const hid_t a, t, space;
+    };
+
     /** An integer attribute of the root read as @p memory_type, or @p absent where the file has none. */
     template <typename T>
     T read_integer_attribute(const hid_t file, const char *name, const hid_t memory_type, const T absent)
     {
       if (H5Aexists(file, name) <= 0)
         return absent;
-      const hid_t a = H5Aopen(file, name, H5P_DEFAULT);
-      const hid_t t = a >= 0 ? H5Aget_type(a) : -1, space = a >= 0 ? H5Aget_space(a) : -1;
-      T           value{};
-      const bool  ok = t >= 0 && space >= 0 && H5Tget_class(t) == H5T_INTEGER &&
-                      H5Sget_simple_extent_npoints(space) == 1 && H5Aread(a, memory_type, &value) >= 0;
-      if (t >= 0)
-        H5Tclose(t);
-      if (space >= 0)
-        H5Sclose(space);
-      if (a >= 0)
-        H5Aclose(a);
-      if (!ok)
+      const OpenAttribute attr(file, name);
+      T                   value{};
+      if (!(attr.t >= 0 && attr.space >= 0 && H5Tget_class(attr.t) == H5T_INTEGER &&
+            H5Sget_simple_extent_npoints(attr.space) == 1 && H5Aread(attr.a, memory_type, &value) >= 0))
         throw std::runtime_error(std::string("its '") + name + "' attribute is damaged");
       return value;
     }
@@ -219,21 +233,17 @@ namespace softpack
     try
       {
         require(H5Aexists(file, "format") > 0, "it has no 'format' attribute");
-        const hid_t a = H5Aopen(file, "format", H5P_DEFAULT);
-        const hid_t t = a >= 0 ? H5Aget_type(a) : -1, space = a >= 0 ? H5Aget_space(a) : -1;
-        // One fixed-length string, as write() makes it: anything else is not read (a damaged
-        // dataspace of many elements would overflow the buffer).
-        const bool  one = t >= 0 && space >= 0 && H5Tget_class(t) == H5T_STRING && H5Tis_variable_str(t) == 0 &&
-                         H5Sget_simple_extent_npoints(space) == 1 && H5Tget_size(t) > 0 && H5Tget_size(t) <= 1024;
-        std::string format(one ? H5Tget_size(t) : 0, '\0');
-        const bool  ok = one && H5Aread(a, t, format.data()) >= 0;
-        if (t >= 0)
-          H5Tclose(t);
-        if (space >= 0)
-          H5Sclose(space);
-        if (a >= 0)
-          H5Aclose(a);
-        require(ok && format.c_str() == format_name, "its format is not '" + format_name + "'");
+        {
+          const OpenAttribute attr(file, "format");
+          const hid_t         t = attr.t, space = attr.space;
+          // One fixed-length string, as write() makes it: anything else is not read (a damaged
+          // dataspace of many elements would overflow the buffer).
+          const bool  one = t >= 0 && space >= 0 && H5Tget_class(t) == H5T_STRING && H5Tis_variable_str(t) == 0 &&
+                           H5Sget_simple_extent_npoints(space) == 1 && H5Tget_size(t) > 0 && H5Tget_size(t) <= 1024;
+          std::string format(one ? H5Tget_size(t) : 0, '\0');
+          const bool  ok = one && H5Aread(attr.a, t, format.data()) >= 0;
+          require(ok && format.c_str() == format_name, "its format is not '" + format_name + "'");
+        }
 
         long long     version    = 1;
         std::uint64_t stored_sum = 0;
