@@ -11,7 +11,11 @@ chosen so that sum(pi r^2)/L^2 = phi, and every disc lies fully inside the
 box (the four walls are the box edges).  This is statistically the same
 scene as softpack's own generator, not the same realisation.
 
-usage: gen_gas.py OUTDIR [--n 1000] [--phi 0.35] [--d 0.005] [--poly 0.33] [--seed 1]
+--periodic: the gas of a periodic cell, as softpack's generator makes it
+(source/scene/packing_generator.cc): centres uniform anywhere in [0, L)^2, the
+overlap test by minimum image (discs may cross a face; the cell grid wraps).
+
+usage: gen_gas.py OUTDIR [--n 1000] [--phi 0.35] [--d 0.005] [--poly 0.33] [--seed 1] [--periodic]
 """
 import argparse
 import json
@@ -30,6 +34,8 @@ def main():
     ap.add_argument("--d", type=float, default=0.005, help="mean diameter D [m]")
     ap.add_argument("--poly", type=float, default=0.33, help="half-width of the uniform diameter distribution, relative")
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--periodic", action="store_true",
+                    help="centres anywhere in the cell, minimum-image overlap test")
     ap.add_argument("--max-tries", type=int, default=100000, help="per disc")
     a = ap.parse_args()
 
@@ -48,16 +54,26 @@ def main():
     for i in order:
         r = radii[i]
         for _ in range(a.max_tries):
-            x = r + (L - 2 * r) * rng.random()
-            y = r + (L - 2 * r) * rng.random()
-            cx, cy = int(x / cell), int(y / cell)
+            if a.periodic:
+                x = L * rng.random()
+                y = L * rng.random()
+            else:
+                x = r + (L - 2 * r) * rng.random()
+                y = r + (L - 2 * r) * rng.random()
+            cx, cy = min(int(x / cell), nc - 1), min(int(y / cell), nc - 1)
             ok = True
             for gx in range(cx - 1, cx + 2):
                 for gy in range(cy - 1, cy + 2):
+                    if a.periodic:
+                        gx, gy = gx % nc, gy % nc
                     for j in grid.get((gx, gy), ()):
                         xj, yj = pos[j]
+                        dx, dy = x - xj, y - yj
+                        if a.periodic:
+                            dx -= L * round(dx / L)
+                            dy -= L * round(dy / L)
                         rs = r + radii[j]
-                        if (x - xj) ** 2 + (y - yj) ** 2 < rs * rs:
+                        if dx * dx + dy * dy < rs * rs:
                             ok = False
                             break
                     if not ok:
@@ -76,7 +92,7 @@ def main():
         f.write("id,x,y,area,soft\n")
         for i in range(a.n):
             f.write("%d,%.17g,%.17g,%.17g,0\n" % (i, pos[i][0], pos[i][1], math.pi * radii[i] ** 2))
-    summ = {"generator": "bench/lammps/gen_gas.py", "n": a.n, "seed": a.seed,
+    summ = {"generator": "bench/lammps/gen_gas.py", "n": a.n, "seed": a.seed, "periodic": a.periodic,
             "phi": area / (L * L),
             "domain": {"xmin": 0.0, "xmax": L, "ymin": 0.0, "ymax": L}}
     with open(os.path.join(a.outdir, "summary.json"), "w") as f:
