@@ -19,7 +19,7 @@ one realisation, and softpack - LAMMPS ± its standard error (Welch) with t = di
 Writes bench/results/periodic_lammps_compare.{csv,md}. Resumable: finished runs are skipped; a run whose
 directory is gone keeps its committed row. Usage:
   bench/periodic_lammps_compare.py [--mus 0.01,0.1,0.5,10] [--seeds 6] [--runs 2] [--report]
-      [--softpack /work/frozen2/softpack.sh] [--lmp /usr/bin/lmp] [--walled-gas /tmp/lmp_p]
+      [--softpack build/softpack] [--lmp /usr/bin/lmp] [--walled-gas /tmp/lmp_p]
 """
 import argparse
 import json
@@ -41,7 +41,7 @@ ap.add_argument("--mus", default="0.01,0.1,0.5,10")
 ap.add_argument("--seeds", type=int, default=6)
 ap.add_argument("--runs", type=int, default=2)
 ap.add_argument("--report", action="store_true", help="run nothing: the table of the runs there are")
-ap.add_argument("--softpack", default="/work/frozen2/softpack.sh")
+ap.add_argument("--softpack", default=os.path.join(root, "build", "softpack"))
 ap.add_argument("--lmp", default="/usr/bin/lmp")
 ap.add_argument("--nice", type=int, default=5)
 ap.add_argument("--walled-gas", default="", help="directory of walled-gas LAMMPS runs to tabulate (read only)")
