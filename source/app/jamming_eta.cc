@@ -90,8 +90,10 @@ namespace softpack
       {
         if (relax_start < 0)
           relax_start = s.elapsed, relax_budget = relaxation;
-        const double expected = std::max(0.0, relax_budget - (s.elapsed - relax_start));
-        eta                   = expected;
+        // The expected relaxation less what it has taken; once that is spent and no decay is seen,
+        // nothing is known (an ETA of 0 s would be a promise).
+        const double expected = relax_budget - (s.elapsed - relax_start);
+        eta                   = expected > 0 ? expected : -1;
         if (s.kinetic_energy > 0 && s.kinetic_energy_threshold > 0)
           {
             decay_time.push_back(s.elapsed);
