@@ -17,6 +17,7 @@ its committed row. Usage:
   bench/hard_disc_seed_pairs.py [--mus 10,0.01] [--seeds 12] [--variants default,noskip,fire] [--runs 2] [--report]
 """
 import argparse
+import json
 import math
 import os
 import sys
@@ -68,8 +69,6 @@ with ThreadPoolExecutor(args.runs) as ex:
     for (v, m, s), sec in ex.map(run, jobs):
         print(f"{v:8s} mu {m} seed {s}: {sec:.0f} s", flush=True)
 
-import json  # noqa: E402
-
 fresh = []
 for v in variants:
     for m in mus:
@@ -84,13 +83,6 @@ rows = seed_runs.merge_rows(fresh, csv_path, key_cols)
 seed_runs.write_csv(csv_path, ["protocol", "mu", "seed", "jammed"] + measures, rows)
 
 
-def stats(v):
-    n = len(v)
-    mean = sum(v) / n
-    sd = math.sqrt(sum((x - mean) ** 2 for x in v) / (n - 1)) if n > 1 else float("nan")
-    return n, mean, sd, sd / math.sqrt(n)
-
-
 lines = [f"N = 1000 hard discs, one thread per run; per variant and measure: mean ± standard error over the seeds "
          f"(their number), the standard deviation of one realisation, and against `default` the difference of "
          f"the means ± its standard error and t (Welch). Machine: {seed_runs.machine(args.runs)}.", "",
@@ -102,11 +94,11 @@ for m in sorted({r["mu"] for r in rows}, reverse=True):
             vals = [r[name] for r in rows if r["protocol"] == v and r["mu"] == m]
             if len(vals) < 2:
                 continue
-            n, mean, sd, se = stats(vals)
+            n, mean, sd, se = seed_runs.stats(vals)
             fmt = "{:.0f}" if name == "steps" else "{:.4f}"
             diff = ""
             if v != "default" and len(base) > 1:
-                _, bm, _, bse = stats(base)
+                _, bm, _, bse = seed_runs.stats(base)
                 dse = math.hypot(se, bse)
                 diff = f"{fmt.format(mean - bm)} ± {fmt.format(dse)} | {(mean - bm) / dse:+.1f}"
             else:

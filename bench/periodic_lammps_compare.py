@@ -161,13 +161,6 @@ rows.sort(key=lambda r: (r["code"], float(r["mu"]), int(r["seed"])))
 seed_runs.write_csv(csv_path, ["code", "mu", "seed", "jammed", "steps"] + measures, rows)
 
 
-def stats(v):
-    n = len(v)
-    mean = sum(v) / n
-    sd = math.sqrt(sum((x - mean) ** 2 for x in v) / (n - 1)) if n > 1 else float("nan")
-    return n, mean, sd, sd / math.sqrt(n)
-
-
 codes = ["softpack", "lammps", "lammps-wgas"]
 lines = [f"N = 1000 hard discs in a periodic cell, jammed at sigma0 = 1 MPa, one thread per run. Per mu, measure "
          f"and code: seeds (jammed runs only), mean ± standard error over them, the standard deviation of one "
@@ -191,10 +184,10 @@ for m in sorted({float(r["mu"]) for r in rows}):
             v = vals(c)
             if not v:
                 continue
-            n, mean, sd, se = stats(v)
+            n, mean, sd, se = seed_runs.stats(v)
             diff = " | "
             if c != "softpack" and n > 1 and len(base) > 1:
-                _, bm, _, bse = stats(base)
+                _, bm, _, bse = seed_runs.stats(base)
                 dse = math.hypot(se, bse)
                 sfmt = fmt.replace("{:", "{:+")
                 t = (bm - mean) / dse if dse > 0 else float("nan")

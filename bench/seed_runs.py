@@ -8,6 +8,7 @@ it (read_rows); a run there is again replaces it.
 """
 import csv
 import json
+import math
 import os
 import subprocess
 import time
@@ -97,6 +98,14 @@ def spread(values, name):
     if name in ("steps", "wall_seconds"):
         return mean, f"{mean:.0f} [{min(values):.0f}, {max(values):.0f}]"
     return mean, f"{mean:.4f} [{min(values):.4f}, {max(values):.4f}]"
+
+
+def stats(values):
+    """(n, mean, sd of one value, standard error of the mean) over seeds; sd and se NaN for one."""
+    n = len(values)
+    mean = sum(values) / n
+    sd = math.sqrt(sum((x - mean) ** 2 for x in values) / (n - 1)) if n > 1 else float("nan")
+    return n, mean, sd, sd / math.sqrt(n)
 
 
 def machine(runs):
