@@ -34,8 +34,12 @@ ap.add_argument("--report", action="store_true", help="run nothing: the table of
 ap.add_argument("--softpack", default=os.path.join(root, "build", "softpack"))
 args = ap.parse_args()
 
-# name: (degree, refinements, boundary refinements); coarsest first, finest last.
-resolutions = {"q2_r1_b0": (2, 1, 0), "q2_r0_b2": (2, 0, 2), "q2_r1_b1": (2, 1, 1), "q2_r1_b2": (2, 1, 2)}
+# name: (degree, refinements, boundary refinements[, contact integration]); coarsest first, finest
+# last. q2_r0_b2_faces is the default body with Soft bodies/Contact integration = faces (issue 13
+# item 2: the node law's soft-disc force is 23 % weak); it is not a finer resolution, so it is
+# listed before the finer ones and compared against the finest like the others.
+resolutions = {"q2_r1_b0": (2, 1, 0), "q2_r0_b2": (2, 0, 2), "q2_r0_b2_faces": (2, 0, 2, "faces"),
+               "q2_r1_b1": (2, 1, 1), "q2_r1_b2": (2, 1, 2)}
 n = 1000
 scenes = [(args.kappa, float(m)) for m in args.mus.split(",")]
 work = os.path.join(root, "bench", "results", "tmp", "packing_convergence")
@@ -65,13 +69,14 @@ def run(job):
     res, kappa, mu, seed = job
     if seed_runs.finished(existing_dir(*job)):
         return job, 0.0
-    degree, refinements, cuts = resolutions[res]
+    degree, refinements, cuts, *integration = resolutions[res]
     prm = (f"include {root}/prm/isotropic_compression.prm\nset Output directory = {{OUTPUT}}\n"
            f"set Number of threads = 1\nsubsection Particles\n  set Number of particles = {n}\n"
            f"  set Soft fraction = {kappa}\n  set Seed = {seed}\nend\nsubsection Contact\n"
            f"  set Friction coefficient = {mu}\nend\nsubsection Soft bodies\n"
            f"  set Element degree = {degree}\n  set Refinements = {refinements}\n"
-           f"  set Boundary refinements = {cuts}\nend\n"
+           f"  set Boundary refinements = {cuts}\n"
+           + (f"  set Contact integration = {integration[0]}\n" if integration else "") + "end\n"
            f"subsection Output\n  set Progress interval = 60\nend\n")
     return job, seed_runs.run_softpack(args.softpack, run_dir(*job), prm)
 
@@ -109,7 +114,8 @@ for (k, m) in scenes:
     here = [r for r in present if group[r]]
     if not here:
         continue
-    finest = here[-1]
+    finest = [r for r in here if not r.endswith("_faces")][-1:] or here[-1:]
+    finest = finest[0]
     lines += [f"mu = {m}:", "",
               "| measure | " + " | ".join(f"{r} ({int(group[r][0]['nodes'])} nodes, {len(group[r])})" for r in here)
               + " |", "|---|" + "---|" * len(here)]
