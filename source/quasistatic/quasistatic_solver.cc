@@ -18,6 +18,28 @@ namespace softpack
     // Direction each wall pushes a body: left +x, right −x, bottom +y, top −y.
     constexpr double push_x[4] = {1, -1, 0, 0}, push_y[4] = {0, 0, 1, -1};
 
+    // Gauss point q of boundary face f of a body: its shape values N_a, its length ds and its
+    // position Σ N_a x_a on the face's FE interpolation (the force and the tangent use the same).
+    struct FacePoint
+    {
+      const double *N;
+      double        ds, x, y;
+    };
+
+    FacePoint face_point(const SoftBodies &bodies, const std::size_t body, const unsigned int f, const unsigned int q)
+    {
+      const auto        &faces = bodies.shape().contact_faces;
+      const unsigned int m     = faces.nodes_per_face;
+      const std::size_t  fq    = f * faces.n_points + q;
+      FacePoint          p{&faces.value[fq * m], faces.weight[fq] * bodies.radius[body], 0, 0};
+      for (unsigned int a = 0; a < m; ++a)
+        {
+          const std::size_t i = bodies.first_node(body) + faces.nodes[f * m + a];
+          p.x += p.N[a] * bodies.x[i], p.y += p.N[a] * bodies.y[i];
+        }
+      return p;
+    }
+
   } // namespace
 
   QuasiStaticSolver::QuasiStaticSolver(SoftBodies &b, const double k, const double k_d, const unsigned int m)
@@ -279,15 +301,8 @@ namespace softpack
       for (unsigned int f = 0; f < faces.n_faces; ++f)
         for (unsigned int q = 0; q < faces.n_points; ++q)
           {
-            const std::size_t fq = f * faces.n_points + q;
-            const double     *N  = &faces.value[fq * m];
-            const double      ds = faces.weight[fq] * bodies.radius[body];
-            double            px = 0, py = 0;
-            for (unsigned int a = 0; a < m; ++a)
-              {
-                const std::size_t i = bodies.first_node(body) + faces.nodes[f * m + a];
-                px += N[a] * bodies.x[i], py += N[a] * bodies.y[i];
-              }
+            const FacePoint p = face_point(bodies, body, f, q);
+            const double   *N = p.N, ds = p.ds, px = p.x, py = p.y;
             // The point's force (x, y), spread to the face's nodes by N_a.
             auto spread = [&](const double f_x, const double f_y) {
               for (unsigned int a = 0; a < m; ++a)
@@ -317,15 +332,8 @@ namespace softpack
     for (unsigned int f = 0; f < faces.n_faces; ++f)
       for (unsigned int q = 0; q < faces.n_points; ++q)
         {
-          const std::size_t fq = f * faces.n_points + q;
-          const double     *N  = &faces.value[fq * m];
-          const double      ds = faces.weight[fq] * bodies.radius[body];
-          double            px = 0, py = 0;
-          for (unsigned int a = 0; a < m; ++a)
-            {
-              const std::size_t i = bodies.first_node(body) + faces.nodes[f * m + a];
-              px += N[a] * bodies.x[i], py += N[a] * bodies.y[i];
-            }
+          const FacePoint p = face_point(bodies, body, f, q);
+          const double   *N = p.N, ds = p.ds, px = p.x, py = p.y;
           // ∂f/∂p of the point, summed over what it touches; block (a, b) of ∂r/∂x is −N_a N_b ∂f/∂p.
           double     df[2][2] = {{0, 0}, {0, 0}};
           bool       active   = false;
