@@ -78,7 +78,7 @@ def sp_finished(d):
 
 
 def lmp_finished(d):
-    return os.path.exists(os.path.join(d, "shear_final.dump"))
+    return all(os.path.exists(os.path.join(d, f)) for f in ("shear_final.dump", "shear_contacts.dump"))
 
 
 def make_gas(seed):
@@ -126,7 +126,7 @@ def run(job):
 def lmp_rows(d, I, seed):
     """Two rows of a LAMMPS run: the second half [1, 2] and softpack's window [0.5, 1]."""
     out = []
-    for window, w in (("second half", None), ("[0.5, 1]", "0.5,1")):
+    for window, w in (("1..2", None), ("0.5..1", "0.5,1")):
         cmd = [sys.executable, os.path.join(L, "shear_steady.py"), d] + (["--window", w] if w else [])
         s = json.loads(subprocess.run(cmd, capture_output=True, text=True, check=True).stdout)
         jam = re.search(r"^COMPRESS-RESULT .*steps=(\d+).*phi=([0-9.]+)", open(os.path.join(d, "log")).read(), re.M)
@@ -136,7 +136,8 @@ def lmp_rows(d, I, seed):
                     "phi": s["steady_phi"], "phi_se": s["steady_phi_se"],
                     "sigma_n": s["steady_normal_stress_over_sigma0"],
                     "sigma_n_se": s["steady_normal_stress_over_sigma0_se"],
-                    "z": s["steady_z"], "z_se": s["steady_z_se"]})
+                    "z": s["steady_z_rf"], "z_se": s["steady_z_rf_se"],
+                    "z1": s["steady_z"], "z1_se": s["steady_z_se"]})
     return out
 
 
@@ -147,13 +148,13 @@ def sp_row(d, I, seed, gamma):
         next(f)
         first = next(f).split(",")
         jam = (int(first[0]), float(first[7]))
-    return {"code": "softpack", "window": "second half" if gamma == 2 else "[0.5, 1]", "I": I, "seed": seed,
+    return {"code": "softpack", "window": "1..2" if gamma == 2 else "0.5..1", "I": I, "seed": seed,
             "gamma_end": s["shear_strain_reached"], "jam_steps": jam[0], "phi_jammed": jam[1],
             "mu_eff": s["shear_steady_mu_eff"], "mu_eff_se": s["shear_steady_mu_eff_se"],
             "phi": s["shear_steady_phi"], "phi_se": s["shear_steady_phi_se"],
             "sigma_n": s["shear_steady_normal_stress_over_sigma0"],
             "sigma_n_se": s["shear_steady_normal_stress_over_sigma0_se"],
-            "z": s["shear_steady_z"], "z_se": s["shear_steady_z_se"]}
+            "z": s["shear_steady_z"], "z_se": s["shear_steady_z_se"], "z1": "", "z1_se": ""}
 
 
 if not args.report:
@@ -182,7 +183,7 @@ seed_runs.TEXT_COLUMNS = seed_runs.TEXT_COLUMNS + ("code", "window")
 rows = seed_runs.merge_rows(fresh, csv_path, key_cols)
 rows.sort(key=lambda r: (float(r["I"]), r["window"], r["code"], int(r["seed"])))
 cols = ["code", "window", "I", "seed", "gamma_end", "jam_steps", "phi_jammed"]
-for m in measures:
+for m in measures + ["z1"]:
     cols += [m, m + "_se"]
 seed_runs.write_csv(csv_path, cols, rows)
 
@@ -191,13 +192,16 @@ lines = [f"N = 1000 hard discs, μ_p = {MU}, e = 0.5, k_n/σ₀ = 10⁴, no mass
          f"strains: softpack's [0.5, 1] of a γ = 1 run, LAMMPS' same window of its γ = 2 run, and the second half "
          f"[1, 2] of γ = 2 runs), measure and code: seeds, mean ± standard error over them (sd/√n), the mean "
          f"within-run s.e. (batch means, ten blocks), and softpack − LAMMPS ± its Welch standard error with "
-         f"t = diff/se. σ_n in units of σ₀. z̄: softpack's rattler-free z̄ (repeated removal, force-bearing "
-         f"contacts), LAMMPS' single-pass on overlaps (not the same definition). "
+         f"t = diff/se. σ_n in units of σ₀. z̄ on both sides softpack's rattler-free z̄ (contacts with a "
+         f"normal force > 0, rattlers removed repeatedly; LAMMPS: of its contact dumps every 0.02 of strain; "
+         f"the CSV's z1 is shear.in's in-script single pass on overlaps). "
+         f"softpack's γ = 1 runs are the μ(I) validation's own (doc/validation.md; two threads); its γ = 2 runs "
+         f"repeat them bit for bit up to γ = 1 (checked on the rows of shear.csv). "
          f"Machine: {seed_runs.machine(args.runs)}, shared with other jobs.", "",
          "| I | window | measure | code | seeds | mean ± s.e. | within-run s.e. | softpack − LAMMPS ± s.e. | t |",
          "|---|---|---|---|---|---|---|---|---|"]
 for I in sorted({float(r["I"]) for r in rows}):
-    for window in ("[0.5, 1]", "second half"):
+    for window in ("0.5..1", "1..2"):
         for name in measures:
             def vals(c, key=name):
                 return [float(r[key]) for r in rows if r["code"] == c and float(r["I"]) == I
@@ -216,6 +220,21 @@ for I in sorted({float(r["I"]) for r in rows}):
                     dse = math.hypot(se, bse)
                     diff = f"{bm - mean:+.4f} ± {dse:.4f} | {(bm - mean) / dse:+.1f}"
                 lines.append(f"| {I:g} | {window} | {name} | {c} | {n} | {cell} | {wse:.4f} | {diff} |")
+# the drift between the windows: per seed, second half [1, 2] minus [0.5, 1] of the same trajectory
+# (softpack's gamma = 2 run repeats its gamma = 1 run bit for bit up to gamma = 1)
+lines += ["", "Drift from the window [0.5, 1] to the second half [1, 2], per seed of the same trajectory "
+          "(mean ± s.e. over the seeds):", "", "| I | measure | code | seeds | [1, 2] − [0.5, 1] |", "|---|---|---|---|---|"]
+for I in sorted({float(r["I"]) for r in rows}):
+    for name in ("mu_eff", "phi", "sigma_n"):
+        for c in ("softpack", "lammps"):
+            by = {}
+            for r in rows:
+                if r["code"] == c and float(r["I"]) == I:
+                    by.setdefault(int(r["seed"]), {})[r["window"]] = float(r[name])
+            dv = [w["1..2"] - w["0.5..1"] for w in by.values() if len(w) == 2]
+            if len(dv) > 1:
+                n, mean, _, se = seed_runs.stats(dv)
+                lines.append(f"| {I:g} | {name} | {c} | {n} | {mean:+.4f} ± {se:.4f} |")
 with open(os.path.join(root, "bench", "results", "shear_lammps_compare.md"), "w") as f:
     f.write("\n".join(lines) + "\n")
 print("\n".join(lines))

@@ -9,13 +9,17 @@ summary.json takes them (source/app/simple_shear.cc):
     of the steady chunks: the standard deviation of the blocks' ratios over sqrt(10);
   * tau/sigma0, sigma_n/sigma0 the same way (block means);
   * phi and z over the rows (one per chunk end) in the window, mean and batch-means error (ten
-    consecutive blocks), softpack's mean_and_error.
+    consecutive blocks), softpack's mean_and_error; that z is shear.in's single pass on overlaps;
+  * z_rf: softpack's z (source/analysis/packing_metrics.cc: contacts with a normal force > 0, rattlers
+    removed repeatedly while a disc has fewer than two, contacts per remaining disc) of each snapshot
+    of DIR/shear_contacts.dump in the window, mean and batch-means error over the snapshots.
 
 usage: shear_steady.py DIR [--window G0,G1]     prints one JSON line. stdlib only.
 """
 import json
 import math
 import os
+import re
 import sys
 
 
@@ -41,6 +45,41 @@ def mean_and_error(x):
     bm = [s[b] / c[b] for b in range(nb)]
     mb = sum(bm) / nb
     return m, math.sqrt(sum((b - mb) ** 2 for b in bm) / (nb - 1) / nb)
+
+
+def contact_snapshots(path):
+    """{step: [(i, j, normal force)]} of shear.in's dump local (a step written twice is kept once)."""
+    snaps, step, lines = {}, None, None
+    with open(path) as f:
+        it = iter(f)
+        for line in it:
+            if line.startswith("ITEM: TIMESTEP"):
+                step = int(next(it))
+                lines = None if step in snaps else snaps.setdefault(step, [])
+            elif line.startswith("ITEM:"):
+                continue
+            elif lines is not None:
+                v = line.split()
+                if len(v) == 4:
+                    lines.append((int(float(v[0])), int(float(v[1])), float(v[3])))
+    return snaps
+
+
+def rattler_free_z(n, contacts):
+    """softpack's z of N discs: force-bearing contacts (f > 0), rattlers removed repeatedly (< 2)."""
+    adj = {}
+    for i, j, f in contacts:
+        if f > 0 and i != j:
+            adj.setdefault(i, set()).add(j)
+            adj.setdefault(j, set()).add(i)
+    alive = {i for i in adj if len(adj[i]) >= 2}
+    while True:
+        drop = {i for i in alive if len(adj[i] & alive) < 2}
+        if not drop:
+            break
+        alive -= drop
+    ends = sum(len(adj[i] & alive) for i in alive)
+    return ends / len(alive) if alive else float("nan"), n - len(alive)
 
 
 def main():
@@ -85,6 +124,14 @@ def main():
     for k in ("phi", "z"):
         m, e = mean_and_error([r[k] for r in steady])
         out["steady_" + k], out["steady_" + k + "_se"] = m, e
+    cpath = os.path.join(d, "shear_contacts.dump")
+    if os.path.exists(cpath):
+        n = int(re.search(r"COMPRESS-RESULT .* N=(\d+)", open(os.path.join(d, "log")).read()).group(1))
+        step0, g_per_step = rows[0]["step"], rows[-1]["gamma"] / (rows[-1]["step"] - rows[0]["step"])
+        zs = [rattler_free_z(n, c)[0] for st, c in sorted(contact_snapshots(cpath).items())
+              if g0 - 1e-12 <= (st - step0) * g_per_step <= g1 + 1e-9]
+        out["steady_z_rf"], out["steady_z_rf_se"] = mean_and_error(zs)
+        out["z_rf_snapshots"] = len(zs)
     print(json.dumps(out))
 
 
