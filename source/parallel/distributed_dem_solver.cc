@@ -143,6 +143,19 @@ namespace softpack
         }
     }
 
+    // The distributed solver's seam in the pair loop (disc_pair_loop.h): each pair's terms of
+    // the affine stiffness sums, by local pair.
+    struct StiffnessTerms
+    {
+      static constexpr bool wanted = true;
+      double *              xx, *yy;
+      void                  stiffness(const std::size_t p, const double k_xx, const double k_yy) const
+      {
+        xx[p] = k_xx;
+        yy[p] = k_yy;
+      }
+    };
+
     struct Spring
     {
       std::uint32_t a, b;
@@ -168,6 +181,7 @@ namespace softpack
     , domain(dom)
     , global(discs)
   {
+    hookean_law        = &static_cast<const DiscContactLawOf<HookeanDiscLaw> &>(*pair_law).pair_law();
     const double r_max = n_global ? *std::max_element(discs.radius.begin(), discs.radius.end()) : 0;
     cutoff             = 2 * r_max + skin; // as the serial list's
   }
@@ -176,19 +190,16 @@ namespace softpack
 
   void DistributedDemSolver::set_disc_contact_law(std::unique_ptr<DiscContactLaw> disc_law)
   {
+    hertz_law   = nullptr;
+    hookean_law = nullptr;
     if (auto *h = dynamic_cast<const DiscContactLawOf<HertzMindlinDiscLaw> *>(disc_law.get()))
       hertz_law = &h->pair_law();
-    else if (!dynamic_cast<const DiscContactLawOf<HookeanDiscLaw> *>(disc_law.get()))
+    else if (auto *k = dynamic_cast<const DiscContactLawOf<HookeanDiscLaw> *>(disc_law.get()))
+      hookean_law = &k->pair_law();
+    else
       throw InputError("the entry 'Contact/Contact law' = '" + disc_law->name() +
                        "' on several MPI ranks: only the built-in laws (Hookean, Hertz-Mindlin) run across ranks");
     pair_law = std::move(disc_law);
-  }
-
-  double DistributedDemSolver::relative_stiffness(const double overlap, const double r_i, const double r_j) const
-  {
-    if (hertz_law)
-      return hertz_law->relative_stiffness(overlap, r_i, r_j);
-    return HookeanDiscLaw{law}.relative_stiffness(overlap, r_i, r_j);
   }
 
   unsigned int DistributedDemSolver::owner_of(const double x) const
@@ -366,7 +377,8 @@ namespace softpack
     }
 
     // 5. Global pair indices of the pairs whose first disc is own (the serial list's order:
-    // by first id, then second id): each own disc's count of such pairs, gathered by id.
+    // by first id, then second id): each own disc's count of such pairs, gathered by id. With
+    // them, the owner of every chunk of the serial sums (chunk_owner()).
     {
       std::vector<double> counts;
       std::vector<std::uint32_t> n_first(n_in, 0);
@@ -374,10 +386,17 @@ namespace softpack
         ++n_first[list.first[p]];
       for (const auto k : owned)
         counts.insert(counts.end(), {double(gid[k]), double(n_first[k])});
-      const std::vector<double>  all = all_gather(counts);
+      std::vector<int>           rank_counts;
+      const std::vector<double>  all = all_gather(counts, &rank_counts);
       std::vector<std::uint64_t> offset(n_global + 1, 0);
-      for (std::size_t k = 0; k + 1 < all.size(); k += 2)
-        offset[std::size_t(all[k]) + 1] = std::uint64_t(all[k + 1]);
+      std::vector<int>           disc_owner(n_global, 0);
+      for (std::size_t k = 0, r = 0, end = rank_counts[0]; k + 1 < all.size(); k += 2)
+        {
+          while (k >= end)
+            end += rank_counts[++r];
+          offset[std::size_t(all[k]) + 1] = std::uint64_t(all[k + 1]);
+          disc_owner[std::size_t(all[k])] = int(r);
+        }
       for (std::size_t i = 1; i <= n_global; ++i)
         offset[i] += offset[i - 1];
       global_pair_index.assign(list.n_pairs(), 0);
@@ -386,6 +405,18 @@ namespace softpack
           if (p == 0 || list.first[p] != list.first[p - 1])
             run = p;
           global_pair_index[p] = offset[gid[list.first[p]]] + (p - run);
+        }
+      // A chunk is one rank's if all its discs are (wall sums), or the first discs of all its
+      // pairs (stiffness sums); else it straddles (−1).
+      disc_chunk_owner.assign(parallel::n_chunks(n_global, chunk_size), -2);
+      pair_chunk_owner.assign(parallel::n_chunks(offset[n_global], chunk_size), -2);
+      auto claim = [](int &chunk, const int r) { chunk = chunk == -2 || chunk == r ? r : -1; };
+      for (std::size_t i = 0; i < n_global; ++i)
+        {
+          claim(disc_chunk_owner[i / chunk_size], disc_owner[i]);
+          if (offset[i + 1] > offset[i])
+            for (std::size_t c = offset[i] / chunk_size; c <= (offset[i + 1] - 1) / chunk_size; ++c)
+              claim(pair_chunk_owner[c], disc_owner[i]);
         }
     }
 
@@ -542,13 +573,23 @@ namespace softpack
 
   void DistributedDemSolver::compute_forces()
   {
+    // The law's pair loop, writing each pair's stiffness terms beside its forces (no second pass).
     DiscPairForces pairs{pair_fx, pair_fy, pair_tq_first, pair_tq_second, {}, {}};
-    pair_law->pair_forces(local, list, dt, pairs);
+    pair_kxx.resize(list.n_pairs());
+    pair_kyy.resize(list.n_pairs());
+    const StiffnessTerms sink{pair_kxx.data(), pair_kyy.data()};
+    if (hertz_law)
+      disc_pair_loop_in<HertzMindlinDiscLaw, false, false>(*hertz_law, local, list, dt, pairs, sink);
+    else
+      disc_pair_loop_in<HookeanDiscLaw, false, false>(*hookean_law, local, list, dt, pairs, sink);
 
-    // Each own disc as DemSolver::compute_forces gathers it; its wall terms kept for the sums.
-    const double        k_n    = law.normal_stiffness;
-    const double        c_wall = 2 * law.damping_ratio * std::sqrt(k_n);
-    terms.assign(1, 0.0); // [number of wall records, wall records (10), pair records (3)]
+    // Each own disc as DemSolver::compute_forces gathers it. Its wall terms: into the partial sum
+    // of its chunk if the chunk is this rank's, else a record for the others.
+    const double k_n    = law.normal_stiffness;
+    const double c_wall = 2 * law.damping_ratio * std::sqrt(k_n);
+    wall_partials.assign(disc_chunk_owner.size(), {});
+    pair_partials.assign(pair_chunk_owner.size(), {});
+    terms.assign(2, 0.0); // [wall records, pair records, wall records (10), pair records (3), partials]
     for (const auto i : owned)
       {
         double fx = 0, fy = 0, tq = 0;
@@ -570,89 +611,114 @@ namespace softpack
         local.fx[i]     = fx - alpha * local.mass[i] * local.vx[i];
         local.fy[i]     = fy - alpha * local.mass[i] * local.vy[i];
         local.torque[i] = tq;
-        if (mask != 0)
+        if (mask == 0)
+          continue;
+        const std::size_t c = gid[i] / chunk_size;
+        if (disc_chunk_owner[c] == int(rank))
+          {
+            // The serial chunk sum: this disc's sides in the order DemSolver adds them.
+            auto &w = wall_partials[c];
+            for (int side = 0; side < 4; ++side)
+              if (int(mask) & (1 << side))
+                {
+                  w[side] += f_w[side];
+                  w[4 + side / 2] += l_w[side] * l_w[side];
+                }
+          }
+        else
           {
             for (const double v : {double(gid[i]), mask, f_w[0], f_w[1], f_w[2], f_w[3], l_w[0], l_w[1], l_w[2], l_w[3]})
               terms.push_back(v);
             ++terms[0];
           }
       }
-    // The affine stiffness term of each pair in contact whose first disc is own, computed as
-    // disc_pair_loop_in does.
+    // The stiffness terms of the pairs whose first disc is own, in global pair order: summed in
+    // this rank's chunks (a pair out of contact adds +0, which leaves a sum ≥ 0 as it is), else a
+    // record of each pair in contact.
     for (std::size_t p = 0; p < list.n_pairs(); ++p)
       {
-        const std::uint32_t i = list.first[p], j = list.second[p];
-        if (!is_owned[i])
+        if (!is_owned[list.first[p]])
           continue;
-        const double dx = local.x[j] - local.x[i], dy = local.y[j] - local.y[i];
-        const double r_sum = local.radius[i] + local.radius[j];
-        const double d2    = dx * dx + dy * dy;
-        if (d2 >= r_sum * r_sum)
-          continue;
-        const double d = std::sqrt(d2), nx = dx / d, ny = dy / d;
-        const double k = relative_stiffness(r_sum - d, local.radius[i], local.radius[j]);
-        terms.push_back(double(global_pair_index[p]));
-        terms.push_back(k * d2 * nx * nx * nx * nx);
-        terms.push_back(k * d2 * ny * ny * ny * ny);
+        const std::size_t c = global_pair_index[p] / chunk_size;
+        if (pair_chunk_owner[c] == int(rank))
+          {
+            pair_partials[c][0] += pair_kxx[p];
+            pair_partials[c][1] += pair_kyy[p];
+          }
+        else if (pair_kxx[p] != 0 || pair_kyy[p] != 0)
+          {
+            terms.insert(terms.end(), {double(global_pair_index[p]), pair_kxx[p], pair_kyy[p]});
+            ++terms[1];
+          }
       }
+    for (std::size_t c = 0; c < disc_chunk_owner.size(); ++c)
+      if (disc_chunk_owner[c] == int(rank))
+        terms.insert(terms.end(), wall_partials[c].begin(), wall_partials[c].end());
+    for (std::size_t c = 0; c < pair_chunk_owner.size(); ++c)
+      if (pair_chunk_owner[c] == int(rank))
+        terms.insert(terms.end(), pair_partials[c].begin(), pair_partials[c].end());
 
-    // The sums over all discs and pairs, in the serial order.
+    // The sums over all discs and pairs, in the serial order: chunk by chunk, each chunk's sum
+    // from its owner's partial, or from the records of the ranks it straddles, merged by id.
     std::vector<std::array<const double *, 2>> runs, wall_runs, pair_runs;
+    std::vector<const double *>                partial_at;
     gather_terms(runs);
-    // Each rank's terms come in increasing disc id and pair index (its own discs and pairs in
-    // local order, which is global order): a K-way merge puts them in the serial order.
     for (const auto &[begin, end] : runs)
       {
-        const std::size_t n_wall = std::size_t(begin[0]);
-        wall_runs.push_back({{begin + 1, begin + 1 + 10 * n_wall}});
-        pair_runs.push_back({{begin + 1 + 10 * n_wall, end}});
+        const double *at = begin + 2;
+        wall_runs.push_back({{at, at + 10 * std::size_t(begin[0])}});
+        at = wall_runs.back()[1];
+        pair_runs.push_back({{at, at + 3 * std::size_t(begin[1])}});
+        partial_at.push_back(pair_runs.back()[1]);
       }
     const std::vector<const double *> wall_terms = merge_runs(wall_runs, 10);
     const std::vector<const double *> pair_terms = merge_runs(pair_runs, 3);
 
-    std::array<double, 6> walls{}, w{};
-    std::size_t           chunk = 0;
-    for (const double *t : wall_terms)
+    std::array<double, 6> walls{};
+    for (std::size_t c = 0, next = 0; c < disc_chunk_owner.size(); ++c)
       {
-        const std::size_t c = std::size_t(t[0]) / chunk_size;
-        if (c != chunk)
+        std::array<double, 6> w{};
+        if (const int o = disc_chunk_owner[c]; o >= 0)
           {
-            for (unsigned int k = 0; k < 6; ++k)
-              walls[k] += w[k];
-            w     = {};
-            chunk = c;
+            std::copy(partial_at[o], partial_at[o] + 6, w.begin());
+            partial_at[o] += 6;
           }
-        const int mask = int(t[1]);
-        for (int side = 0; side < 4; ++side)
-          if (mask & (1 << side))
+        else
+          for (; next < wall_terms.size() && std::size_t(wall_terms[next][0]) / chunk_size == c; ++next)
             {
-              w[side] += t[2 + side];
-              w[4 + side / 2] += t[6 + side] * t[6 + side];
+              const double *t    = wall_terms[next];
+              const int     mask = int(t[1]);
+              for (int side = 0; side < 4; ++side)
+                if (mask & (1 << side))
+                  {
+                    w[side] += t[2 + side];
+                    w[4 + side / 2] += t[6 + side] * t[6 + side];
+                  }
             }
+        for (unsigned int k = 0; k < 6; ++k)
+          walls[k] += w[k];
       }
-    for (unsigned int k = 0; k < 6; ++k)
-      walls[k] += w[k];
     for (unsigned int k = 0; k < 4; ++k)
       wall_force[k] = walls[k];
 
     std::array<double, 2> ks{{walls[4], walls[5]}};
-    double                kxx = 0, kyy = 0;
-    chunk = 0;
-    for (const double *t : pair_terms)
+    for (std::size_t c = 0, next = 0; c < pair_chunk_owner.size(); ++c)
       {
-        const std::size_t c = std::size_t(t[0]) / chunk_size;
-        if (c != chunk)
+        double kxx = 0, kyy = 0;
+        if (const int o = pair_chunk_owner[c]; o >= 0)
           {
-            ks[0] += kxx;
-            ks[1] += kyy;
-            kxx = kyy = 0;
-            chunk     = c;
+            kxx = partial_at[o][0], kyy = partial_at[o][1];
+            partial_at[o] += 2;
           }
-        kxx += t[1];
-        kyy += t[2];
+        else
+          for (; next < pair_terms.size() && std::size_t(pair_terms[next][0]) / chunk_size == c; ++next)
+            {
+              kxx += pair_terms[next][1];
+              kyy += pair_terms[next][2];
+            }
+        ks[0] += kxx;
+        ks[1] += kyy;
       }
-    ks[0] += kxx;
-    ks[1] += kyy;
     const double a = domain.area();
     stiffness      = {{k_n * ks[0] / a, k_n * ks[1] / a}};
     view_valid     = false;

@@ -36,9 +36,21 @@ namespace softpack
    * velocities are peculiar, so the affine part γ̇ d_y of the relative velocity along x is added;
    * that loop too is compiled apart, so that unsheared runs keep their bits.
    */
-  template <typename Law, bool periodic, bool sheared = false>
+  /**
+   * @brief What disc_pair_loop_in() hands on per pair besides its forces and chunk sums: here
+   * nothing, compiled away (the serial solvers). A sink with `wanted = true` gets
+   * `stiffness(p, k d² n_x⁴, k d² n_y⁴)` for every pair p, zeros for a pair out of contact: the
+   * very terms of the chunk sums stiffness_sums (the distributed solver sums them by global pair).
+   */
+  struct NoPairTerms
+  {
+    static constexpr bool wanted = false;
+    void stiffness(std::size_t, double, double) const {}
+  };
+
+  template <typename Law, bool periodic, bool sheared = false, typename Terms = NoPairTerms>
   void disc_pair_loop_in(const Law &law, const DiscSystem &discs, NeighbourList &list, const double dt,
-                         DiscPairForces &out)
+                         DiscPairForces &out, const Terms &terms = {})
   {
     constexpr std::size_t chunk_size = 512;
     const std::size_t     n_pairs    = list.n_pairs();
@@ -71,6 +83,8 @@ namespace softpack
             {
               list.history[p] = 0;
               out.fx[p] = out.fy[p] = out.torque_first[p] = out.torque_second[p] = 0;
+              if constexpr (Terms::wanted)
+                terms.stiffness(p, 0.0, 0.0);
               continue;
             }
           const double d = std::sqrt(d2), nx = dx / d, ny = dy / d;
@@ -91,8 +105,11 @@ namespace softpack
           out.torque_first[p]  = -a_i * f.tangential;
           out.torque_second[p] = -a_j * f.tangential;
           const double k = law.relative_stiffness(overlap, discs.radius[i], discs.radius[j]);
-          kxx += k * d2 * nx * nx * nx * nx;
-          kyy += k * d2 * ny * ny * ny * ny;
+          const double k_xx = k * d2 * nx * nx * nx * nx, k_yy = k * d2 * ny * ny * ny * ny;
+          kxx += k_xx;
+          kyy += k_yy;
+          if constexpr (Terms::wanted)
+            terms.stiffness(p, k_xx, k_yy);
           if constexpr (periodic)
             {
               sxx += dx * out.fx[p];

@@ -17,6 +17,7 @@
 namespace softpack
 {
   struct HertzMindlinDiscLaw;
+  struct HookeanDiscLaw;
 
   /**
    * @brief The DEM of rigid discs between walls on the MPI ranks of a job, bit for bit the serial
@@ -121,13 +122,12 @@ namespace softpack
     void compute_forces();
     /** The whole packing on every rank (and the loaded pairs), unless fresh. */
     void gather() const;
-    /** The relative stiffness (∂f_n/∂δ)/k_n of a pair, as the pair loop of the law takes it. */
-    double relative_stiffness(double overlap, double r_i, double r_j) const;
 
     // The run's constants.
     ContactLaw                      law;
     std::unique_ptr<DiscContactLaw> pair_law;
-    const HertzMindlinDiscLaw *     hertz_law = nullptr; // the disc law, if it is Hertz-Mindlin
+    const HertzMindlinDiscLaw *     hertz_law   = nullptr; // the disc law: Hertz-Mindlin,
+    const HookeanDiscLaw *          hookean_law = nullptr; // or Hookean
     double                          alpha, dt, skin, cutoff = 0;
     std::size_t                     n_global;
     unsigned int                    n_ranks, rank;
@@ -142,6 +142,10 @@ namespace softpack
     NeighbourList              list;
     std::vector<double>        pair_fx, pair_fy, pair_tq_first, pair_tq_second;
     std::vector<std::uint64_t> global_pair_index; // of each local pair whose first disc is owned
+    std::vector<double>        pair_kxx, pair_kyy;  // each local pair's stiffness terms (pair loop)
+    // The owner of each chunk of the serial sums (512 discs, 512 pairs): the rank whose discs
+    // (first discs of the pairs) they all are, -1 where it straddles ranks.
+    std::vector<int> disc_chunk_owner, pair_chunk_owner;
     // The halo: the own discs each rank needs, and the ghosts each rank sends here (local indices).
     std::vector<std::vector<std::uint32_t>> send_to, receive_from;
 
@@ -160,6 +164,8 @@ namespace softpack
     std::size_t   term_slot = 64; // numbers per rank of the per-step gather of terms
     // This step's wall and stiffness terms, and the buffers of their gather.
     std::vector<double> terms, term_slot_buffer, term_all;
+    std::vector<std::array<double, 6>> wall_partials; // this rank's chunk sums, by chunk
+    std::vector<std::array<double, 2>> pair_partials;
 
     // The gathered packing (queries), fresh while view_valid.
     mutable DiscSystem                 global;
