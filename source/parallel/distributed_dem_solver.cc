@@ -899,5 +899,13 @@ namespace softpack
   }
 
   double DistributedDemSolver::mean_ghosts() const { return steps ? ghosts_sum / steps : double(n_ghosts()); }
+  std::array<std::size_t, 4> DistributedDemSolver::chunks() const
+  {
+    auto whole = [](const std::vector<int> &owner) {
+      return std::size_t(std::count_if(owner.begin(), owner.end(), [](int o) { return o >= 0; }));
+    };
+    return {{whole(disc_chunk_owner), disc_chunk_owner.size(), whole(pair_chunk_owner), pair_chunk_owner.size()}};
+  }
+
   double DistributedDemSolver::bytes_per_step() const { return steps ? halo_bytes / steps : 0.0; }
 } // namespace softpack

@@ -8,7 +8,11 @@
 //   disc_migration     this driver itself on 2 ranks: a disc shot across the part boundary is
 //                      followed step by step against the serial DemSolver (the same bits) and
 //                      ends owned by the other rank;
-//   run_refused_cases  what does not run across ranks: one line from rank 0, exit 2, nothing written.
+//   run_refused_cases  what does not run across ranks: one line from rank 0, exit 2, nothing written;
+//   chunk_sums         this driver itself on 1 and 2 ranks: a pressed lattice numbered column by
+//                      column (so that most chunks of the serial sums lie on one rank, sent as
+//                      partial sums, and a few straddle the parts, sent as terms) stepped against
+//                      the serial DemSolver, bit for bit.
 // The Output directory is the prm's last "set Output directory" line; mpirun's messages go to
 // mpirun.log in the test's directory.
 #include <softpack/base/mpi.h>
@@ -19,12 +23,14 @@
 #include <softpack/scene/disc_system.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -249,6 +255,79 @@ namespace
     return 0;
   }
 
+  // chunk_sums, the MPI side: 63 columns of 32 discs, ids column by column, pressed 1 % into
+  // each other and into the walls, with random velocities; compressed, then held.
+  int chunk_sums_on_ranks()
+  {
+    using namespace softpack;
+    const mpi::Session session;
+    const int          columns = 63, rows = 32;
+    DiscSystem         d;
+    d.resize(columns * rows);
+    std::mt19937_64                        rng(7);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    const double                           r = 0.0005, pitch = 0.00099;
+    for (int c = 0; c < columns; ++c)
+      for (int k = 0; k < rows; ++k)
+        {
+          const int i = c * rows + k;
+          d.set_disc(i, r * (1 + 0.01 * unit(rng)), 2500);
+          d.x[i] = r + pitch * c, d.y[i] = r + pitch * k;
+          d.vx[i] = 0.05 * unit(rng), d.vy[i] = 0.05 * unit(rng), d.omega[i] = 10 * unit(rng);
+        }
+    Domain     dom{0.00001, 2 * r + pitch * (columns - 1) - 0.00001, 0.00001, 2 * r + pitch * (rows - 1) - 0.00001};
+    ContactLaw law;
+    law.normal_stiffness = 1e7, law.tangential_stiffness = 0.9e7, law.friction = 0.3;
+    law.damping_ratio    = 0.1;
+    const double         dt = 2e-7, skin = 1e-4;
+    DiscSystem           serial_discs = d;
+    Domain               serial_dom   = dom;
+    DemSolver            serial(serial_discs, serial_dom, law, 1.0, dt, skin);
+    DistributedDemSolver ranks(d, dom, law, 1.0, dt, skin);
+    serial.initialise();
+    ranks.initialise();
+    bool                       same = true;
+    std::array<std::size_t, 4> most{}, least{{~0ul, ~0ul, ~0ul, ~0ul}};
+    for (int s = 0; s < 1500; ++s)
+      {
+        const double rate = s < 1000 ? 2.0 : 0.0;
+        serial.step(rate, rate);
+        ranks.step(rate, rate);
+        const auto chunks = ranks.chunks();
+        for (int k = 0; k < 4; ++k)
+          most[k] = std::max(most[k], chunks[k]), least[k] = std::min(least[k], chunks[k]);
+        same = same && serial.wall_stress_xx() == ranks.wall_stress_xx() &&
+               serial.wall_stress_yy() == ranks.wall_stress_yy() &&
+               serial.affine_stiffness_xx() == ranks.affine_stiffness_xx() &&
+               serial.affine_stiffness_yy() == ranks.affine_stiffness_yy();
+        if (s % 100 == 99)
+          same = same && same_discs(serial.bodies(), ranks.bodies(), true);
+      }
+    if (mpi::rank() == 0)
+      {
+        std::cout << mpi::n_ranks() << " rank(s): disc chunks held whole by one rank " << least[0] << "-" << most[0]
+                  << " of " << most[1] << ", pair chunks " << least[2] << "-" << most[2] << " of " << least[3]
+                  << "-" << most[3] << "; neighbour list builds " << ranks.n_list_builds() << " (serial "
+                  << serial.n_list_builds() << ")\n";
+        report("  every step's wall stresses and stiffness, every 100th step's discs the serial ones, bit for bit",
+               same);
+      }
+    return 0;
+  }
+
+  void chunk_sums(const fs::path &driver)
+  {
+    for (const int k : {1, 2})
+      {
+        std::string out;
+        const int   code = run(on_ranks(k, {driver.string(), "--chunk-sums"}), out);
+        for (const auto &line : lines_of(out))
+          if (line.find("mpirun") == std::string::npos && line.find("----") == std::string::npos)
+            std::cout << line << "\n";
+        std::cout << "exit status " << code << "\n";
+      }
+  }
+
   void migration(const fs::path &driver)
   {
     std::string out;
@@ -293,6 +372,8 @@ int main(int argc, char **argv)
 {
   if (argc == 2 && std::string(argv[1]) == "--migration")
     return migration_on_ranks();
+  if (argc == 2 && std::string(argv[1]) == "--chunk-sums")
+    return chunk_sums_on_ranks();
   if (argc != 2)
     return 2;
   setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 0);
@@ -312,6 +393,8 @@ int main(int argc, char **argv)
     against_serial(prm, root, {2});
   else if (test == "disc_migration")
     migration(fs::canonical("/proc/self/exe"));
+  else if (test == "chunk_sums")
+    chunk_sums(fs::canonical("/proc/self/exe"));
   else if (test == "run_refused_cases")
     refused(prm, root);
   else

@@ -108,6 +108,12 @@ namespace softpack
     /** Ghosts on this rank, on average over the steps; halo and migration bytes it sent per step. */
     double mean_ghosts() const;
     double bytes_per_step() const;
+    /**
+     * The chunks of the serial sums now: of discs (wall sums) one rank holds whole, of discs in
+     * all, of pairs (stiffness sums) one rank holds whole, of pairs in all. A chunk held whole
+     * travels as its partial sums; the others as their terms.
+     */
+    std::array<std::size_t, 4> chunks() const;
     /** @} */
 
   private:
