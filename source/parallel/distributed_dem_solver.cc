@@ -635,22 +635,39 @@ namespace softpack
     // The stiffness terms of the pairs whose first disc is own, in global pair order: summed in
     // this rank's chunks (a pair out of contact adds +0, which leaves a sum ≥ 0 as it is), else a
     // record of each pair in contact.
-    for (std::size_t p = 0; p < list.n_pairs(); ++p)
+    // Two passes, so that the first keeps its chunk's sums in registers (no call in its loop).
+    const bool whole_chunks = std::count(pair_chunk_owner.begin(), pair_chunk_owner.end(), int(rank)) > 0;
+    const bool split_chunks = std::count(pair_chunk_owner.begin(), pair_chunk_owner.end(), -1) > 0;
+    if (whole_chunks)
       {
-        if (!is_owned[list.first[p]])
-          continue;
-        const std::size_t c = global_pair_index[p] / chunk_size;
-        if (pair_chunk_owner[c] == int(rank))
+        std::size_t chunk = 0;
+        double      kxx = 0, kyy = 0;
+        for (std::size_t p = 0; p < list.n_pairs(); ++p)
           {
-            pair_partials[c][0] += pair_kxx[p];
-            pair_partials[c][1] += pair_kyy[p];
+            if (!is_owned[list.first[p]])
+              continue;
+            const std::size_t c = global_pair_index[p] / chunk_size;
+            if (pair_chunk_owner[c] != int(rank))
+              continue;
+            if (c != chunk) // (a chunk not this rank's may get zeros here: it is not read)
+              {
+                pair_partials[chunk] = {{kxx, kyy}};
+                kxx = kyy = 0;
+                chunk     = c;
+              }
+            kxx += pair_kxx[p];
+            kyy += pair_kyy[p];
           }
-        else if (pair_kxx[p] != 0 || pair_kyy[p] != 0)
+        pair_partials[chunk] = {{kxx, kyy}};
+      }
+    if (split_chunks)
+      for (std::size_t p = 0; p < list.n_pairs(); ++p)
+        if (is_owned[list.first[p]] && pair_chunk_owner[global_pair_index[p] / chunk_size] < 0 &&
+            (pair_kxx[p] != 0 || pair_kyy[p] != 0))
           {
             terms.insert(terms.end(), {double(global_pair_index[p]), pair_kxx[p], pair_kyy[p]});
             ++terms[1];
           }
-      }
     for (std::size_t c = 0; c < disc_chunk_owner.size(); ++c)
       if (disc_chunk_owner[c] == int(rank))
         terms.insert(terms.end(), wall_partials[c].begin(), wall_partials[c].end());
