@@ -9,7 +9,7 @@
 //                      followed step by step against the serial DemSolver (the same bits) and
 //                      ends owned by the other rank;
 //   run_refused_cases  what does not run across ranks: one line from rank 0, exit 2, nothing written;
-//   chunk_sums         this driver itself on 1 and 2 ranks: a pressed lattice numbered column by
+//   chunk_sums         this driver itself on 1, 2 and 3 ranks: a pressed lattice numbered column by
 //                      column (so that most chunks of the serial sums lie on one rank, sent as
 //                      partial sums, and a few straddle the parts, sent as terms) stepped against
 //                      the serial DemSolver, bit for bit.
@@ -255,13 +255,13 @@ namespace
     return 0;
   }
 
-  // chunk_sums, the MPI side: 63 columns of 32 discs, ids column by column, pressed 1 % into
+  // chunk_sums, the MPI side: 61 columns of 32 discs, ids column by column, pressed 1 % into
   // each other and into the walls, with random velocities; compressed, then held.
   int chunk_sums_on_ranks()
   {
     using namespace softpack;
     const mpi::Session session;
-    const int          columns = 63, rows = 32;
+    const int          columns = 61, rows = 32;
     DiscSystem         d;
     d.resize(columns * rows);
     std::mt19937_64                        rng(7);
@@ -317,7 +317,7 @@ namespace
 
   void chunk_sums(const fs::path &driver)
   {
-    for (const int k : {1, 2})
+    for (const int k : {1, 2, 3})
       {
         std::string out;
         const int   code = run(on_ranks(k, {driver.string(), "--chunk-sums"}), out);
