@@ -2,7 +2,7 @@
 // state (a final.h5 between walls, given as argument; e.g. a jammed prm/hard_discs.prm): walls
 // fixed, `steps` steps of DemSolver (rank 0 only, alone) and of DistributedDemSolver on every
 // rank. On 1 rank it measures what the distributed machinery costs without any message
-// (per-disc and per-pair terms, their merge and replay); on K ranks, the whole. The states must
+// (every chunk of the sums is then the rank's); on K ranks, the whole. The states must
 // agree bit for bit at the end. One thread per rank. With `by-x` the discs are first numbered
 // by x (both solvers), so that the chunks of the serial sums lie on one rank each but at the
 // parts' edges: what a packing numbered in space would send (a generated packing's ids are

@@ -1,7 +1,8 @@
 // The hard-disc DEM on MPI ranks (parallel/distributed_dem_solver.h). What makes it the serial
 // solver's bits: the local discs in global id order (the same pairs, the same per-disc order of
 // the force sums), the serial rebuild test over a global maximum, and the global sums formed
-// from per-disc and per-pair terms in the serial order of additions (chunks of 512).
+// in the serial order of additions (chunks of 512): a chunk one rank holds whole from its sums,
+// one that straddles ranks from its per-disc and per-pair terms.
 #include <softpack/base/input_error.h>
 #include <softpack/base/state_archive.h>
 #include <softpack/contact/disc_pair_loop.h>

@@ -36,8 +36,10 @@ namespace softpack
    * and the ghosts are sent anew; the tangential springs of the pairs are gathered by global id
    * pair and put in the new lists. The sums the serial solver forms over all discs or pairs
    * (wall forces, affine stiffness: partial sums per chunk of 512 discs or pairs, then in chunk
-   * order) are formed on every rank from the gathered per-disc and per-pair terms, sorted by
-   * global disc id and global pair index, in the serial order of additions.
+   * order) are formed chunk by chunk: a chunk whose discs (or pairs' first discs) are all one
+   * rank's is summed there and only its sums travel; a chunk that straddles ranks travels as its
+   * per-disc and per-pair terms (the pair loop writes the pairs' terms), merged by global disc id
+   * and global pair index on every rank and added in the serial order (doc/theory.md).
    *
    * The queries of the run loop (bodies(), network(), state(), kinetic_energies(),
    * velocity_power(), save()) gather the whole packing on every rank: they are collective, and
