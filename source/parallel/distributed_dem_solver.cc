@@ -590,7 +590,9 @@ namespace softpack
     const double c_wall = 2 * law.damping_ratio * std::sqrt(k_n);
     wall_partials.assign(disc_chunk_owner.size(), {});
     pair_partials.assign(pair_chunk_owner.size(), {});
-    terms.assign(2, 0.0); // [wall records, pair records, wall records (10), pair records (3), partials]
+    // [number of wall records, of pair records; wall records (10 numbers), pair records (3);
+    // the sums of this rank's disc chunks (6), of its pair chunks (2), in chunk order]
+    terms.assign(2, 0.0);
     for (const auto i : owned)
       {
         double fx = 0, fy = 0, tq = 0;
