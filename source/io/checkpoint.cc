@@ -3,6 +3,7 @@
 
 #include <hdf5.h>
 
+#include "file_checksum.h"
 #include "quiet_hdf5.h"
 
 #include <fcntl.h>
@@ -13,8 +14,6 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <sstream>
 #include <stdexcept>
 
@@ -27,81 +26,15 @@ namespace softpack
     // 3 (2026-12-21): also a checksum of the file's bytes in an HDF5 user block ahead of them, checked
     // before HDF5 parses anything: a damaged HDF5 structure could crash libhdf5 itself.
     constexpr int format_version = 3;
-    // The user block: HDF5 ignores it and finds its superblock after it (h5py reads the file as ever).
-    constexpr std::size_t user_block_size = 512;
-    const std::string     user_block_magic = "softpack checkpoint: FNV-1a of the bytes after this block ";
+    // The user block (file_checksum.h): HDF5 ignores it and finds its superblock after it.
+    const std::string user_block_magic = "softpack checkpoint: FNV-1a of the bytes after this block ";
 
     /**
-     * FNV-1a (64 bit) over every entry in the index's order: its name, then its values' bytes
-     * (native order: a checkpoint is resumed on the machine kind that wrote it). It catches what
-     * the file's structure cannot betray: a flipped byte in a position or a mass.
+     * The contents checksum: FNV-1a (64 bit) over every entry in the index's order, its name, then
+     * its values' bytes (native order: a checkpoint is resumed on the machine kind that wrote it).
+     * It catches what the file's structure cannot betray: a flipped byte in a position or a mass.
      */
-    class Checksum
-    {
-    public:
-      void add(const void *data, const std::size_t n)
-      {
-        const auto *b = static_cast<const unsigned char *>(data);
-        for (std::size_t k = 0; k < n; ++k)
-          h = (h ^ b[k]) * 1099511628211ull;
-      }
-      void add(const std::string &text) { add(text.data(), text.size()); }
-      std::uint64_t value() const { return h; }
-
-    private:
-      std::uint64_t h = 14695981039346656037ull;
-    };
-
-    std::string file_bytes(const std::string &path)
-    {
-      std::ifstream in(path, std::ios::binary);
-      return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    }
-
-    std::uint64_t checksum_after_user_block(const std::string &bytes)
-    {
-      Checksum sum;
-      sum.add(bytes.data() + user_block_size, bytes.size() - user_block_size);
-      return sum.value();
-    }
-
-    /** Writes the user block of the closed file @p path: the magic line and the checksum, in hex. */
-    bool write_user_block(const std::string &path)
-    {
-      const std::string bytes = file_bytes(path);
-      if (bytes.size() <= user_block_size)
-        return false;
-      char hex[17];
-      std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(checksum_after_user_block(bytes)));
-      std::string block = user_block_magic + hex + "\n";
-      block.resize(user_block_size, '\0');
-      std::fstream out(path, std::ios::binary | std::ios::in | std::ios::out);
-      out.write(block.data(), static_cast<std::streamsize>(block.size()));
-      return static_cast<bool>(out.flush());
-    }
-
-    /**
-     * Refuses a file whose bytes do not match the checksum in its user block, before HDF5 reads it.
-     * A file with the HDF5 signature at its start has no user block: an earlier version, read as it was.
-     */
-    void check_user_block(const std::string &path)
-    {
-      static const char signature[] = "\x89HDF\r\n\x1a\n";
-      const std::string bytes = file_bytes(path);
-      if (bytes.size() >= 8 && std::memcmp(bytes.data(), signature, 8) == 0)
-        return;
-      const auto refuse = [&](const std::string &why) {
-        throw InputError("'" + path + "' is not a whole softpack checkpoint: " + why +
-                         " (the file is damaged or cut short)");
-      };
-      if (bytes.size() <= user_block_size || bytes.compare(0, user_block_magic.size(), user_block_magic) != 0)
-        refuse("its first bytes are neither HDF5's nor softpack's");
-      const std::string stored = bytes.substr(user_block_magic.size(), 16);
-      char              hex[17];
-      std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(checksum_after_user_block(bytes)));
-      if (stored != hex || bytes[user_block_magic.size() + 16] != '\n')
-        refuse("its bytes do not match the checksum it was written with");
-    }
+    using Checksum = file_checksum::Fnv1a;
 
     /** A root attribute opened with its type and dataspace (each -1 where HDF5 cannot), closed on exit. */
     struct OpenAttribute
@@ -219,7 +152,7 @@ namespace softpack
     {
       const QuietHdf5 quiet;
       const hid_t create = H5Pcreate(H5P_FILE_CREATE);
-      H5Pset_userblock(create, user_block_size);
+      H5Pset_userblock(create, file_checksum::block_size);
       const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, create, H5P_DEFAULT);
       H5Pclose(create);
       if (file < 0)
@@ -272,7 +205,7 @@ namespace softpack
           H5Fclose(file);
           throw InputError("cannot write the checkpoint '" + tmp + "': " + f.what);
         }
-      if (H5Fclose(file) < 0 || !write_user_block(tmp))
+      if (H5Fclose(file) < 0 || !file_checksum::write_block(tmp, user_block_magic))
         throw InputError("cannot write the checkpoint '" + tmp + "'");
     }
     // On disk before the rename, so that even a crash of the machine keeps a whole file.
@@ -287,7 +220,7 @@ namespace softpack
   StateArchive read_checkpoint(const std::string &path)
   {
     StateArchive c(path);
-    check_user_block(path);
+    file_checksum::check_block(path, user_block_magic, "checkpoint");
     const QuietHdf5 quiet;
     if (H5Fis_hdf5(path.c_str()) <= 0)
       throw InputError("'" + path + "' is not a softpack checkpoint: it is not an HDF5 file");

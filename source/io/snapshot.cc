@@ -6,6 +6,7 @@
 
 #include <hdf5.h>
 
+#include "file_checksum.h"
 #include "quiet_hdf5.h"
 
 #include <algorithm>
@@ -21,7 +22,10 @@ namespace softpack
     const std::string format_name = "softpack-snapshot";
     // 2: 'format' and 'parameters' fixed-length strings (1: variable-length); both are read.
     // softpack before version 2 cannot read a version-2 file (deal.II aborts on the string type).
-    constexpr int     format_version = 2;
+    // 3: an HDF5 user block ahead of the file with a checksum of its bytes (file_checksum.h),
+    // checked before HDF5 parses anything; files without it (1, 2) are read unchecked.
+    constexpr int     format_version = 3;
+    const std::string user_block_magic = "softpack snapshot: FNV-1a of the bytes after this block ";
 
     template <typename T>
     void write(dealii::HDF5::Group &g, const std::string &name, const std::vector<T> &v)
@@ -342,7 +346,19 @@ namespace softpack
     const auto &hx = state.history;
     const std::string tmp = path + ".tmp";
     {
-      dealii::HDF5::File file(tmp, dealii::HDF5::File::FileAccessMode::create);
+      // Created here with room for the user block (deal.II's HDF5::File cannot ask for one),
+      // then filled through deal.II.
+      const QuietHdf5 quiet;
+      const Handle    create(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
+      const Handle    made(create.ok() && H5Pset_userblock(create, file_checksum::block_size) >= 0 ?
+                             H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, create, H5P_DEFAULT) :
+                             -1,
+                           H5Fclose);
+      if (!made.ok())
+        throw InputError("cannot write the snapshot '" + tmp + "'");
+    }
+    {
+      dealii::HDF5::File file(tmp, dealii::HDF5::File::FileAccessMode::open);
       file.set_attribute<int>("version", format_version);
       file.set_attribute<double>("time", time);
       file.set_attribute<double>("step", static_cast<double>(step));
@@ -425,6 +441,8 @@ namespace softpack
       if (!ok)
         throw InputError("cannot write the snapshot '" + tmp + "'");
     }
+    if (!file_checksum::write_block(tmp, user_block_magic))
+      throw InputError("cannot write the snapshot '" + tmp + "'");
     std::filesystem::rename(tmp, path);
   }
 
@@ -432,6 +450,13 @@ namespace softpack
   {
     if (!std::filesystem::exists(path))
       throw InputError("the snapshot '" + path + "' does not exist");
+    {
+      // A file that is no HDF5 file at all (text, say) is told so by read_layout; the signature
+      // search that decides it reads no HDF5 structure.
+      const QuietHdf5 quiet;
+      if (H5Fis_hdf5(path.c_str()) > 0)
+        file_checksum::check_block(path, user_block_magic, "snapshot");
+    }
     try
       {
         return read_layout(path);
