@@ -1,12 +1,14 @@
 // The mixture scene of a compression (κ > 0): hard discs and soft finite-element bodies from a
 // random gas, their time step (the hard and the soft limit, mass scaling) and their solver.
 #include <softpack/app/compression_run.h>
+#include <softpack/base/input_error.h>
 #include <softpack/base/parameters.h>
 #include <softpack/dynamics/mixture_solver.h>
 #include <softpack/dynamics/time_step.h>
 #include <softpack/io/json_writer.h>
 #include <softpack/material/material_laws.h>
 #include <softpack/scene/packing_generator.h>
+#include <softpack/scene/periodic_cell.h>
 #include <softpack/soft/soft_bodies.h>
 #include <softpack/soft/soft_body_template.h>
 
@@ -27,7 +29,8 @@ namespace softpack
                 p.soft_bodies.contact_integration == "faces" ? p.soft_bodies.contact_points : 0)
         , soft(shape, material, p.particles.density, p.soft_bodies.selective_integration)
       {
-        generate_random_gas(p.particles, discs, domain);
+        const bool periodic = p.domain.boundary == DomainParameters::Boundary::periodic;
+        generate_random_gas(p.particles, discs, domain, periodic);
         // The soft bodies replace the discs flagged soft, at the same place and size.
         std::vector<int> soft_index(discs.size(), -1);
         double           r_soft_min = INFINITY;
@@ -86,6 +89,13 @@ namespace softpack
         sigma0             = p.compression.confining_pressure;
 
         mixture = std::make_unique<MixtureSolver>(discs, soft, soft_index, domain, set);
+        if (periodic)
+          {
+            // The gas was placed in this square as a periodic one.
+            cell = PeriodicCell::rectangle(domain);
+            check_cell_size(p);
+            mixture->set_periodic_cell(cell);
+          }
       }
 
       PackingSolver &solver() override { return *mixture; }
@@ -96,7 +106,7 @@ namespace softpack
       {
         std::ostringstream s;
         s << "softpack run " << prm_file << ": " << discs.size() << " bodies (" << soft.n_bodies() << " soft, "
-          << shape.n_nodes() << " nodes each), mu = " << settings.law.friction << ", sigma0 = " << sigma0
+          << shape.n_nodes() << " nodes each)" << (mixture->periodic_cell() ? " in a periodic cell" : "") << ", mu = " << settings.law.friction << ", sigma0 = " << sigma0
           << " Pa, dt = " << settings.time_step << " s (hard limit " << hard_estimate.step << " s, soft limit "
           << dt_soft << " s)";
         return s.str();
@@ -114,8 +124,29 @@ namespace softpack
       }
 
     private:
+      // The smallest cell a compression can reach (the bodies' area at φ = 1) must stay wider
+      // than twice the broad phase's largest pair distance, or the minimum image is ambiguous.
+      void check_cell_size(const Parameters &p) const
+      {
+        const double d_max = 2 * *std::max_element(discs.radius.begin(), discs.radius.end());
+        const double skin  = p.time_integration.neighbour_skin * p.particles.mean_diameter;
+        const double side  = std::sqrt(discs.total_area());
+        const double need  = 2 * (d_max + skin);
+        if (side < need)
+          {
+            std::ostringstream s;
+            s << "the entry 'Particles/Number of particles' = " << discs.size()
+              << " is too few for 'Domain/Boundary' = periodic: the cell these bodies fill at phi = 1 is " << side
+              << " m wide, less than two largest diameters plus two skins (" << need
+              << " m); allowed: about " << std::ceil(discs.size() * need * need / (side * side))
+              << " particles or more";
+            throw InputError(s.str());
+          }
+      }
+
       DiscSystem                     discs;
       Domain                         domain;
+      PeriodicCell                   cell;
       const std::shared_ptr<const MaterialLaw> material;
       const SoftBodyTemplate         shape;
       SoftBodies                     soft;

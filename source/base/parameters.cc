@@ -86,8 +86,9 @@ namespace softpack
                       "the stress servo. periodic: no walls, a periodic cell (edge vectors and origin, "
                       "SPEC §9) that the servo scales; contacts by the minimum image, the stress from the "
                       "contacts (Love–Weber over the cell area), the cell stored in final.h5 and "
-                      "checkpoints, and its network analysed as periodic (no wall cells). Hard discs "
-                      "only so far (Soft fraction = 0, Scene = isotropic compression); the cell must stay "
+                      "checkpoints, and its network analysed as periodic (no wall cells). Hard discs and "
+                      "mixtures (a soft body straddling a face is kept whole, wrapped by its centroid); "
+                      "Scene = isotropic compression, and simple shear for hard discs only; the cell must stay "
                       "wider than twice (largest diameter + Neighbour skin), so it needs enough particles "
                       "(about a dozen at the defaults; fewer are refused at the start).");
     prm.leave_subsection();
@@ -629,13 +630,14 @@ namespace softpack
       throw InputError(file + ": the entry 'Domain/Boundary' = periodic with 'Scene' = " + scene +
                        ": a periodic cell is for packings; allowed here: Boundary = walls, or Scene = "
                        "isotropic compression");
-    if (domain.boundary == DomainParameters::Boundary::periodic && particles.soft_fraction > 0.)
+    if (domain.boundary == DomainParameters::Boundary::periodic && particles.soft_fraction > 0. &&
+        compression.loading_protocol == "simple shear")
       {
         std::ostringstream s;
-        s << file << ": the entry 'Domain/Boundary' = periodic with 'Particles/Soft fraction' = "
+        s << file << ": the entry 'Compression/Loading protocol' = simple shear with 'Particles/Soft fraction' = "
           << particles.soft_fraction
-          << ": periodic cells are for hard discs so far (soft bodies straddling a face are later work); "
-             "allowed here: Soft fraction = 0, or Boundary = walls";
+          << ": the shear of a periodic cell is for hard discs so far (a mixture is compressed isotropically); "
+             "allowed here: Soft fraction = 0, or Loading protocol = isotropic compression";
         throw InputError(s.str());
       }
     if (compression.loading_protocol == "simple shear")

@@ -1,8 +1,11 @@
 #include <softpack/base/state_archive.h>
+#include <softpack/base/input_error.h>
 #include <softpack/contact/body_pair_list.h>
+#include <softpack/scene/periodic_cell.h>
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace softpack
 {
@@ -13,6 +16,11 @@ namespace softpack
     const double      r_max = n ? *std::max_element(r.begin(), r.end()) : 0;
     skin_length             = skin;
     cutoff                  = 2 * r_max + skin;
+    if (periodic)
+      {
+        build_periodic(x, y, r);
+        return;
+      }
     const int    nx = std::max(1, static_cast<int>(domain.width() / cutoff));
     const int    ny = std::max(1, static_cast<int>(domain.height() / cutoff));
     const double hx = domain.width() / nx, hy = domain.height() / ny;
@@ -61,14 +69,95 @@ namespace softpack
     ++builds;
   }
 
+  void BodyPairList::build_periodic(const std::vector<double> &x, const std::vector<double> &y,
+                                    const std::vector<double> &r)
+  {
+    const PeriodicCell &c = *periodic;
+    // Two images of one body within the cutoff of another would make the minimum image wrong.
+    if (!(c.width_a() > 2 * cutoff && c.width_b() > 2 * cutoff))
+      {
+        std::ostringstream s;
+        s << "the periodic cell has become too small for its bodies: its widths " << c.width_a() << " m and "
+          << c.width_b() << " m across the faces must exceed twice (the largest bounding diameter + the skin) ("
+          << 2 * cutoff << " m); use more bodies";
+        throw InputError(s.str());
+      }
+    const std::size_t n  = x.size();
+    const int         na = std::max(1, static_cast<int>(c.width_a() / cutoff));
+    const int         nb = std::max(1, static_cast<int>(c.width_b() / cutoff));
+    std::vector<int>  bin(n);
+    std::vector<std::uint32_t> start(std::size_t(na) * nb + 1, 0), members(n);
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        double sa, sb;
+        c.fractional(x[i] - c.origin_x(), y[i] - c.origin_y(), sa, sb);
+        sa -= std::floor(sa), sb -= std::floor(sb);
+        const int ba = std::clamp(static_cast<int>(sa * na), 0, na - 1);
+        const int bb = std::clamp(static_cast<int>(sb * nb), 0, nb - 1);
+        ++start[(bin[i] = bb * na + ba) + 1];
+      }
+    for (std::size_t k = 1; k < start.size(); ++k)
+      start[k] += start[k - 1];
+    {
+      std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+      for (std::size_t i = 0; i < n; ++i)
+        members[fill[bin[i]]++] = i;
+    }
+    first.clear();
+    second.clear();
+    std::vector<std::uint32_t> candidates;
+    std::vector<int>           near;
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        // The bins around i's, round the faces; fewer than three bins along an edge repeat.
+        near.clear();
+        const int ba = bin[i] % na, bb = bin[i] / na;
+        for (int db = -1; db <= 1; ++db)
+          for (int da = -1; da <= 1; ++da)
+            near.push_back(((bb + db + nb) % nb) * na + (ba + da + na) % na);
+        std::sort(near.begin(), near.end());
+        near.erase(std::unique(near.begin(), near.end()), near.end());
+        candidates.clear();
+        for (const int k : near)
+          for (std::uint32_t m = start[k]; m < start[k + 1]; ++m)
+            {
+              const std::uint32_t j = members[m];
+              if (j <= i)
+                continue;
+              double dx = x[j] - x[i], dy = y[j] - y[i];
+              c.minimum_image(dx, dy);
+              const double d = r[i] + r[j] + skin_length;
+              if (dx * dx + dy * dy < d * d)
+                candidates.push_back(j);
+            }
+        std::sort(candidates.begin(), candidates.end());
+        for (const auto j : candidates)
+          {
+            first.push_back(i);
+            second.push_back(j);
+          }
+      }
+    x_ref = x, y_ref = y, r_ref = r;
+    affine_strain = 0;
+    ++builds;
+  }
+
   bool BodyPairList::needs_rebuild(const std::vector<double> &x, const std::vector<double> &y,
                                    const std::vector<double> &r) const
   {
     if (x_ref.size() != x.size())
       return true;
     double worst = 0;
-    for (std::size_t i = 0; i < x.size(); ++i)
-      worst = std::max(worst, std::hypot(x[i] - x_ref[i], y[i] - y_ref[i]) + std::max(0.0, r[i] - r_ref[i]));
+    if (periodic) // a body wrapped by a cell vector has not moved
+      for (std::size_t i = 0; i < x.size(); ++i)
+        {
+          double dx = x[i] - x_ref[i], dy = y[i] - y_ref[i];
+          periodic->minimum_image(dx, dy);
+          worst = std::max(worst, std::hypot(dx, dy) + std::max(0.0, r[i] - r_ref[i]));
+        }
+    else
+      for (std::size_t i = 0; i < x.size(); ++i)
+        worst = std::max(worst, std::hypot(x[i] - x_ref[i], y[i] - y_ref[i]) + std::max(0.0, r[i] - r_ref[i]));
     return 2 * worst + affine_strain * cutoff > skin_length;
   }
 

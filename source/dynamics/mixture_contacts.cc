@@ -3,6 +3,7 @@
 // penalty law with its tangential spring at each contact point.
 #include <softpack/contact/boundary_circle.h>
 #include <softpack/dynamics/mixture_solver.h>
+#include <softpack/scene/periodic_cell.h>
 
 #include <algorithm>
 #include <cmath>
@@ -41,7 +42,8 @@ namespace softpack
     return f;
   }
 
-  void MixtureSolver::node_against_disc(const std::size_t b, const std::size_t h, ContactChunk &c) const
+  void MixtureSolver::node_against_disc(const std::size_t b, const std::size_t h, ContactChunk &c, const double ox,
+                                        const double oy) const
   {
     // The boundary polygon of soft body b against the circle of disc h, integrated along each
     // segment with a composite midpoint rule of `points_per_segment` points: a curved disc can
@@ -49,13 +51,13 @@ namespace softpack
     // boundary_circle's, shared with the implicit solver; the law, history and records are here.
     constexpr unsigned int m = points_per_segment;
     const std::size_t i = body_of_soft[b];
-    const double      r = discs.radius[h];
+    const double      r = discs.radius[h], hx = discs.x[h] + ox, hy = discs.y[h] + oy; // the disc's image
     const int         lo = std::min<int>(i, h), hi = std::max<int>(i, h);
     const double      sign = (int(i) == hi) ? 1 : -1; // records: force by lo on hi
     ContactLaw  law;
     std::size_t law_segment = std::size_t(-1);
     boundary_circle::for_each_point_inside(
-      soft.shape(), soft.radius[b], soft.x, soft.y, soft.first_node(b), discs.x[h], discs.y[h], r, m,
+      soft.shape(), soft.radius[b], soft.x, soft.y, soft.first_node(b), hx, hy, r, m,
       [&](const boundary_circle::Point &p) {
         const std::size_t ka = p.a, kc = p.c;
         const double      w0 = p.w0, w1 = p.w1, nx = p.nx, ny = p.ny, tx = -ny, ty = nx;
@@ -74,12 +76,13 @@ namespace softpack
         c.node_forces.push_back({std::uint32_t(ka), w0 * fx, w0 * fy});
         c.node_forces.push_back({std::uint32_t(kc), w1 * fx, w1 * fy});
         c.disc_forces.push_back({std::uint32_t(h), -fx, -fy, -a * f.tangential});
-        c.records.push_back({lo, hi, discs.x[h] + a * nx, discs.y[h] + a * ny, sign * fx, sign * fy, f.normal, overlap});
+        c.records.push_back({lo, hi, hx + a * nx, hy + a * ny, sign * fx, sign * fy, f.normal, overlap});
         c.touched = true;
       });
   }
 
-  void MixtureSolver::faces_against_disc(const std::size_t b, const std::size_t h, ContactChunk &c) const
+  void MixtureSolver::faces_against_disc(const std::size_t b, const std::size_t h, ContactChunk &c, const double ox,
+                                         const double oy) const
   {
     // The Gauss points of each boundary face (the curved face's interpolation of its nodes)
     // inside the circle of disc h: penalty k_line w_q R per point, the force to the face's nodes
@@ -88,7 +91,7 @@ namespace softpack
     const auto        &faces = tpl.contact_faces;
     const unsigned int m = faces.nodes_per_face;
     const std::size_t  i = body_of_soft[b], o = soft.first_node(b);
-    const double       r = discs.radius[h], cx = discs.x[h], cy = discs.y[h];
+    const double       r = discs.radius[h], cx = discs.x[h] + ox, cy = discs.y[h] + oy; // the disc's image
     const int          lo = std::min<int>(i, h), hi = std::max<int>(i, h);
     const double       sign = (int(i) == hi) ? 1 : -1; // records: force by lo on hi
     const double       k_r = s.line_stiffness * soft.radius[b];
@@ -147,9 +150,9 @@ namespace softpack
   }
 
   void MixtureSolver::nodes_against_segments(const std::size_t A, const std::size_t B, const double factor,
-                                             ContactChunk &c) const
+                                             ContactChunk &c, const double ox, const double oy) const
   {
-    // Nodes of soft body A against the boundary segments of soft body B.
+    // Nodes of soft body A, moved by (ox, oy) to its image beside B, against the boundary segments of soft body B.
     const auto &tpl = soft.shape();
     const std::size_t nb = tpl.boundary_nodes.size();
     const std::size_t ia = body_of_soft[A], ib = body_of_soft[B];
@@ -163,7 +166,7 @@ namespace softpack
       {
         const std::size_t p = ob + tpl.boundary_nodes[kb], q = ob + tpl.boundary_nodes[(kb + 1) % nb];
         double t, d2;
-        closest_on_segment(bound_x[ia], bound_y[ia], soft.x[p], soft.y[p], soft.x[q], soft.y[q], t, d2);
+        closest_on_segment(bound_x[ia] + ox, bound_y[ia] + oy, soft.x[p], soft.y[p], soft.x[q], soft.y[q], t, d2);
         if (d2 < reach_a * reach_a)
           segments.push_back(kb);
       }
@@ -172,7 +175,7 @@ namespace softpack
     for (std::size_t ka = 0; ka < nb; ++ka)
       {
         const std::size_t k = oa + tpl.boundary_nodes[ka];
-        const double px = soft.x[k], py = soft.y[k];
+        const double px = soft.x[k] + ox, py = soft.y[k] + oy;
         if ((px - bound_x[ib]) * (px - bound_x[ib]) + (py - bound_y[ib]) * (py - bound_y[ib]) >= reach_b * reach_b)
           continue;
         // Closest segment of B.
@@ -225,6 +228,7 @@ namespace softpack
     records.clear();
     springs.clear();
     springs_end.clear();
+    stress = {};
   }
 
   void MixtureSolver::evaluate_pairs(const std::size_t begin, const std::size_t end, ContactChunk &c) const
@@ -237,7 +241,15 @@ namespace softpack
         c.touched    = false;
         const std::uint32_t i = list.first[p], j = list.second[p];
         const int si = soft_index[i], sj = soft_index[j];
-        const double dx = bound_x[j] - bound_x[i], dy = bound_y[j] - bound_y[i];
+        double dx = bound_x[j] - bound_x[i], dy = bound_y[j] - bound_y[i];
+        // Periodic cell: j's image beside i is j moved by the lattice vector (tx, ty).
+        double tx = 0, ty = 0;
+        if (cell)
+          {
+            cell->image_shift(dx, dy, tx, ty);
+            dx += tx, dy += ty;
+          }
+        const std::size_t node_begin = c.node_forces.size(), disc_begin = c.disc_forces.size();
         const double r_sum = bound_r[i] + bound_r[j], d2 = dx * dx + dy * dy;
         if (d2 < r_sum * r_sum)
           {
@@ -264,13 +276,13 @@ namespace softpack
               {
                 if (si >= 0 && sj >= 0)
                   {
-                    nodes_against_segments(si, sj, 0.5, c);
-                    nodes_against_segments(sj, si, 0.5, c);
+                    nodes_against_segments(si, sj, 0.5, c, -tx, -ty);
+                    nodes_against_segments(sj, si, 0.5, c, tx, ty);
                   }
                 else if (si >= 0)
-                  s.face_contacts ? faces_against_disc(si, j, c) : node_against_disc(si, j, c);
+                  s.face_contacts ? faces_against_disc(si, j, c, tx, ty) : node_against_disc(si, j, c, tx, ty);
                 else
-                  s.face_contacts ? faces_against_disc(sj, i, c) : node_against_disc(sj, i, c);
+                  s.face_contacts ? faces_against_disc(sj, i, c, -tx, -ty) : node_against_disc(sj, i, c, -tx, -ty);
                 if (c.touched)
                   {
                     // The servo's stiffness estimate: k_n in series with E* per soft body of the pair.
@@ -280,6 +292,22 @@ namespace softpack
                     c.stiffness_yy.push_back(k * d2 * ny * ny * ny * ny);
                   }
               }
+          }
+        if (cell && d2 < r_sum * r_sum)
+          {
+            // Love–Weber: the branch vector i → j (minimum image) ⊗ the pair's whole force on j.
+            double fx = 0, fy = 0;
+            for (std::size_t k = disc_begin; k < c.disc_forces.size(); ++k)
+              if (c.disc_forces[k].disc == j)
+                fx += c.disc_forces[k].fx, fy += c.disc_forces[k].fy;
+            if (sj >= 0)
+              {
+                const std::size_t o = soft.first_node(sj), e = o + soft.shape().n_nodes();
+                for (std::size_t k = node_begin; k < c.node_forces.size(); ++k)
+                  if (c.node_forces[k].node >= o && c.node_forces[k].node < e)
+                    fx += c.node_forces[k].fx, fy += c.node_forces[k].fy;
+              }
+            c.stress[0] += dx * fx, c.stress[1] += dy * fy, c.stress[2] += dx * fy, c.stress[3] += dy * fx;
           }
         c.springs_end.push_back(c.springs.size());
       }

@@ -1,7 +1,9 @@
 // What a mixture's state measures (MixtureSolver): kinetic energies, the contact network, the
 // sphericities, the no-pass-through check, and the view of the state for snapshots.
 #include <softpack/contact/boundary_circle.h>
+#include <softpack/base/input_error.h>
 #include <softpack/dynamics/mixture_solver.h>
+#include <softpack/scene/periodic_cell.h>
 
 #include <algorithm>
 #include <cmath>
@@ -27,6 +29,13 @@ namespace softpack
   {
     ContactNetwork net;
     net.domain = domain;
+    if (cell)
+      {
+        // The analysis' box: a rectangle, or a Lees–Edwards cell (b tilted by b_x; a along x).
+        if (cell->a_y() != 0)
+          throw InputError("the contact network of a periodic cell with a tilted a (a_y != 0) is not written yet");
+        net.periodic = PeriodicBox{true, cell->a_x(), cell->b_y(), cell->origin_x(), cell->origin_y(), cell->b_x()};
+      }
     for (std::size_t i = 0; i < discs.size(); ++i)
       {
         const double area = soft_index[i] < 0 ? M_PI * discs.radius[i] * discs.radius[i] : soft.area(soft_index[i]);
@@ -49,13 +58,23 @@ namespace softpack
           {
             const auto &r = records[order[b]];
             fx += r.fx, fy += r.fy, fn += r.fn;
-            px += r.fn * r.x, py += r.fn * r.y;
+            double x = r.x, y = r.y;
+            if (cell) // the points of one pair may lie beside either body's image: all beside lo's
+              {
+                double tx, ty;
+                cell->image_shift(x - bound_x[r0.lo], y - bound_y[r0.lo], tx, ty);
+                x += tx, y += ty;
+              }
+            px += r.fn * x, py += r.fn * y;
             ov = std::max(ov, r.overlap);
           }
         a = b;
         if (fn <= 0)
           continue;
-        net.contacts.push_back({r0.lo, r0.hi, px / fn, py / fn, fx, fy, fn, ov});
+        double cx = px / fn, cy = py / fn;
+        if (cell) // the contact point in the cell
+          cell->wrap(cx, cy);
+        net.contacts.push_back({r0.lo, r0.hi, cx, cy, fx, fy, fn, ov});
       }
     return net;
   }
@@ -80,18 +99,22 @@ namespace softpack
       for (std::size_t ka = 0; ka < nb; ++ka)
         {
           const std::size_t k = soft.first_node(b) + tpl.boundary_nodes[ka];
-          const double px = soft.x[k], py = soft.y[k];
           for (std::size_t j = 0; j < discs.size(); ++j)
             {
               if (soft_index[j] == int(b))
                 continue;
+              // The node's image beside body j (periodic cell), else the node.
+              double px = soft.x[k], py = soft.y[k], tx = 0, ty = 0;
+              if (cell)
+                cell->image_shift(bound_x[body_of_soft[b]] - bound_x[j], bound_y[body_of_soft[b]] - bound_y[j], tx, ty);
+              px += tx, py += ty;
               if (soft_index[j] < 0)
                 {
                   worst = std::max(worst, discs.radius[j] - std::hypot(px - discs.x[j], py - discs.y[j]));
                   // The disc bulging through the segment from this node to the next.
                   const std::size_t q = soft.first_node(b) + tpl.boundary_nodes[(ka + 1) % nb];
                   double t, d2;
-                  closest_on_segment(discs.x[j], discs.y[j], px, py, soft.x[q], soft.y[q], t, d2);
+                  closest_on_segment(discs.x[j], discs.y[j], px, py, soft.x[q] + tx, soft.y[q] + ty, t, d2);
                   worst = std::max(worst, discs.radius[j] - std::sqrt(d2));
                   continue;
                 }
@@ -131,7 +154,7 @@ namespace softpack
 
   PackingState MixtureSolver::state() const
   {
-    PackingState st{discs, domain, {}, {}, {}, {}};
+    PackingState st{discs, domain, {}, {}, {}, {}, cell};
     // The loaded springs of disc–disc pairs, by pair.
     std::vector<std::pair<std::uint64_t, double>> loaded;
     for (const auto &[key, xi] : springs.all())

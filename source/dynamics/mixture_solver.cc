@@ -5,6 +5,7 @@
 #include <softpack/base/state_archive.h>
 #include <softpack/dynamics/disc_integration.h>
 #include <softpack/dynamics/mixture_solver.h>
+#include <softpack/scene/periodic_cell.h>
 #include <softpack/scene/scene_archive.h>
 
 #include <algorithm>
@@ -117,9 +118,54 @@ namespace softpack
     });
   }
 
+  void MixtureSolver::set_periodic_cell(PeriodicCell &c)
+  {
+    cell = &c;
+    list.set_periodic(cell);
+    domain = cell->bounding_box();
+  }
+
+  void MixtureSolver::wrap_into_cell()
+  {
+    if (!cell)
+      return;
+    for (const std::uint32_t i : rigid)
+      {
+        cell->wrap(discs.x[i], discs.y[i]);
+        bound_x[i] = discs.x[i], bound_y[i] = discs.y[i];
+      }
+    // A soft body as a whole, by its centroid: the nodes stay one piece about it.
+    const std::size_t nn    = soft.shape().n_nodes();
+    bool              moved = false;
+    for (std::size_t b = 0; b < soft.n_bodies(); ++b)
+      {
+        double tx, ty;
+        cell->wrap_shift(discs.x[body_of_soft[b]], discs.y[body_of_soft[b]], tx, ty);
+        if (tx == 0 && ty == 0)
+          continue;
+        for (std::size_t k = soft.first_node(b), e = k + nn; k < e; ++k)
+          soft.x[k] += tx, soft.y[k] += ty;
+        moved = true;
+      }
+    if (moved)
+      update_soft_bodies();
+  }
+
+  void MixtureSolver::strain_boundary(const AffineStep &affine)
+  {
+    if (cell)
+      {
+        cell->scale(affine.sx, affine.sy, affine.cx, affine.cy);
+        domain = cell->bounding_box();
+      }
+    else
+      affine.apply(domain);
+  }
+
   void MixtureSolver::initialise()
   {
     update_soft_bodies();
+    wrap_into_cell();
     springs.clear();
     rebuild_pairs();
     compute_forces();
@@ -145,10 +191,11 @@ namespace softpack
         const AffineStep affine(domain, rate_x, rate_y, dt);
         affine.apply(discs.x, discs.y, rigid);
         affine.apply(soft.x, soft.y);
-        affine.apply(domain);
+        strain_boundary(affine);
         list.apply_affine(affine.sx, affine.sy, affine.cx, affine.cy);
       }
     update_soft_bodies();
+    wrap_into_cell();
     timers[3] += seconds_since(t0);
 
     const auto t1 = Clock::now();
@@ -184,8 +231,9 @@ namespace softpack
         for (std::size_t k = o; k < o + nn; ++k)
           soft.x[k] += dx, soft.y[k] += dy;
       }
-    affine.apply(domain);
+    strain_boundary(affine);
     update_soft_bodies();
+    wrap_into_cell();
     rebuild_pairs();
     compute_forces();
   }
@@ -283,6 +331,7 @@ namespace softpack
     records.clear();
     springs.clear();
     double kxx = 0, kyy = 0;
+    std::array<double, 4> sigma{};
     const double e_star = s.soft_contact_modulus;
     for (std::size_t c = 0; c < n_chunks; ++c)
       {
@@ -293,6 +342,8 @@ namespace softpack
           discs.fx[f.disc] += f.fx, discs.fy[f.disc] += f.fy, discs.torque[f.disc] += f.torque;
         for (std::size_t k = 0; k < ch.stiffness_xx.size(); ++k)
           kxx += ch.stiffness_xx[k], kyy += ch.stiffness_yy[k];
+        for (unsigned int k = 0; k < 4; ++k)
+          sigma[k] += ch.stress[k];
         records.insert(records.end(), ch.records.begin(), ch.records.end());
         springs.append(ch.springs, ch.springs_end);
       }
@@ -320,17 +371,20 @@ namespace softpack
             }
           return f;
         };
+        if (!cell)
+          {
         discs.fx[i] += wall(wall_left, r - (discs.x[i] - domain.x_min), discs.vx[i], w[0], discs.x[i] - domain.x_min, 1, 0);
         discs.fx[i] -= wall(wall_right, r - (domain.x_max - discs.x[i]), -discs.vx[i], w[1], domain.x_max - discs.x[i], -1, 0);
         discs.fy[i] += wall(wall_bottom, r - (discs.y[i] - domain.y_min), discs.vy[i], w[2], discs.y[i] - domain.y_min, 0, 1);
         discs.fy[i] -= wall(wall_top, r - (domain.y_max - discs.y[i]), -discs.vy[i], w[3], domain.y_max - discs.y[i], 0, -1);
+          }
         discs.fx[i] -= s.mass_damping * discs.mass[i] * discs.vx[i];
         discs.fy[i] -= s.mass_damping * discs.mass[i] * discs.vy[i];
       }
     timers[2] += seconds_since(t0);
 
     t0 = Clock::now();
-    for (std::size_t b = 0; b < soft.n_bodies(); ++b)
+    for (std::size_t b = 0; b < (cell ? 0 : soft.n_bodies()); ++b)
       {
         const std::size_t i = body_of_soft[b];
         if (bound_x[i] - bound_r[i] > domain.x_min && bound_x[i] + bound_r[i] < domain.x_max &&
@@ -347,7 +401,15 @@ namespace softpack
     timers[0] += seconds_since(t0);
 
     wall_force = w;
-    stiffness  = {{kxx / domain.area(), kyy / domain.area()}};
+    if (cell)
+      {
+        // Love–Weber over the cell, compression positive (as the hard discs' periodic servo).
+        const double a = cell->area();
+        stiffness      = {{kxx / a, kyy / a}};
+        contact_stress = {{sigma[0] / a, sigma[1] / a, 0.5 * (sigma[2] + sigma[3]) / a}};
+      }
+    else
+      stiffness = {{kxx / domain.area(), kyy / domain.area()}};
     last_node_contacts = records.size();
   }
 
@@ -430,11 +492,15 @@ namespace softpack
 
   double MixtureSolver::wall_stress_xx() const
   {
+    if (cell)
+      return contact_stress[0];
     return 0.5 * (wall_force[0] + wall_force[1]) / domain.height();
   }
 
   double MixtureSolver::wall_stress_yy() const
   {
+    if (cell)
+      return contact_stress[1];
     return 0.5 * (wall_force[2] + wall_force[3]) / domain.width();
   }
   void MixtureSolver::save(StateArchive &c) const
@@ -486,6 +552,12 @@ namespace softpack
     c.put("mixture/time_step", s.time_step);
     if (s.face_contacts) // the default's checkpoint keeps its entries
       c.put_integer("mixture/contact_face_points", soft.shape().contact_faces.n_points);
+    if (cell) // only then: a walled checkpoint keeps its layout
+      {
+        c.put("mixture/periodic_cell", std::vector<double>{cell->a_x(), cell->a_y(), cell->b_x(), cell->b_y(),
+                                                         cell->origin_x(), cell->origin_y()});
+        c.put("mixture/contact_stress", std::vector<double>(contact_stress.begin(), contact_stress.end()));
+      }
   }
 
   void MixtureSolver::load(const StateArchive &c)
@@ -506,6 +578,19 @@ namespace softpack
     }
     softpack::load(c, "discs/", discs);
     softpack::load(c, "", domain);
+    if (cell != nullptr) // the cell is state; a walled checkpoint has none
+      {
+        if (!c.has("mixture/periodic_cell"))
+          throw InputError("the checkpoint has no periodic cell: it was written by a run between walls");
+        const auto &h = c.get_reals("mixture/periodic_cell"), &sg = c.get_reals("mixture/contact_stress");
+        if (h.size() != 6 || sg.size() != 3)
+          throw InputError("the checkpoint's periodic cell is damaged (not six numbers and a stress)");
+        *cell          = PeriodicCell(h[0], h[1], h[2], h[3], h[4], h[5]);
+        domain         = cell->bounding_box();
+        contact_stress = {{sg[0], sg[1], sg[2]}};
+      }
+    else if (c.has("mixture/periodic_cell"))
+      throw InputError("the checkpoint has a periodic cell: it was written by a run with Domain/Boundary = periodic");
     const std::size_t nn = soft.n_nodes();
     soft.x  = c.get_reals("soft/x");
     soft.y  = c.get_reals("soft/y");

@@ -9,12 +9,18 @@
 namespace softpack
 {
   class StateArchive;
+  class PeriodicCell;
 
   /**
    * @brief Bounding-circle broad phase over bodies: the pairs (i < j) whose bounding circles
    * come within a skin, from a cell list in O(N), rebuilt only when some body may have moved or
    * grown (bounding radius) by more than half the skin since the last build, affine strain
    * included (as NeighbourList does for discs).
+   *
+   * In a periodic cell (set_periodic()) the grid lies over fractional coordinates and wraps
+   * across the faces, a pair is kept by the minimum image of its centres (the narrow phase takes
+   * the image shift from the centres again, PeriodicCell::image_shift), and a displacement is a
+   * minimum image too, so a body wrapped back into the cell by a cell vector has not moved.
    */
   class BodyPairList
   {
@@ -26,6 +32,8 @@ namespace softpack
     bool needs_rebuild(const std::vector<double> &x, const std::vector<double> &y,
                        const std::vector<double> &r) const;
     void apply_affine(double s_x, double s_y, double c_x, double c_y);
+    /** Pairs by the minimum image in @p cell (owned by the caller, strained in place); null: walls. */
+    void set_periodic(const PeriodicCell *cell) { periodic = cell; }
     std::size_t   n_pairs() const { return first.size(); }
     unsigned long n_builds() const { return builds; }
 
@@ -36,5 +44,8 @@ namespace softpack
     std::vector<double> x_ref, y_ref, r_ref;
     double              skin_length = 0, cutoff = 0, affine_strain = 0;
     unsigned long       builds = 0;
+    const PeriodicCell *periodic = nullptr;
+
+    void build_periodic(const std::vector<double> &x, const std::vector<double> &y, const std::vector<double> &r);
   };
 } // namespace softpack

@@ -17,6 +17,8 @@
 
 namespace softpack
 {
+  struct AffineStep;
+
   /**
    * @brief Explicit dynamics of a mixture of rigid discs and soft (finite-element) bodies
    * between four frictionless walls (doc/theory.md, "Soft contacts").
@@ -45,6 +47,16 @@ namespace softpack
    * Damping: −α m v on every disc and node (Rayleigh α), the contact dashpots (restitution), and
    * on the nodes of each soft body −α_int m (v − v_rigid), v_rigid the body's rigid motion
    * (translation and rotation), which damps the deformation modes only.
+   *
+   * In a periodic cell (set_periodic_cell()) there are no walls. A soft body's nodes stay
+   * unwrapped about it (the body is one piece in the plane); when its mass centroid leaves the
+   * cell, all its nodes move by the same cell vector, and a hard disc by its centre. The broad
+   * phase pairs bodies by the minimum image of their centres, and the narrow phase of each pair
+   * moves one body by the pair's image shift (a cell vector, PeriodicCell::image_shift), so it
+   * sees both bodies whole. The affine strain maps the nodes and the cell together; the stress
+   * the servo reads is the contacts' Love–Weber tensor over the cell, σ = (1/|det h|) Σ_p d_p ⊗ F_p
+   * with d_p the minimum-image branch vector between the two bodies' centres and F_p the pair's
+   * whole force on the second (doc/theory.md, "Mixtures in a periodic cell").
    *
    * The pieces, a file each: the broad phase (contact/body_pair_list.h), the tangential springs
    * (contact/tangential_springs.h), the disc integration (dynamics/disc_integration.h); here the
@@ -75,6 +87,13 @@ namespace softpack
                   const Settings &settings);
 
     void initialise();
+
+    /**
+     * Makes the scene periodic in @p cell (before initialise() or load(); the caller owns it and
+     * the solver strains it in place); the Domain becomes the cell's bounding box.
+     */
+    void set_periodic_cell(PeriodicCell &cell);
+    const PeriodicCell *periodic_cell() const override { return cell; }
 
     /**
      * The whole state the next step needs (discs, soft nodes, domain, nodal forces, tangential
@@ -168,6 +187,7 @@ namespace softpack
       std::vector<Record>    records;
       std::vector<Spring>    springs;      // this step's springs, pair after pair
       std::vector<std::uint32_t> springs_end; // per pair of the chunk: end of its springs
+      std::array<double, 4>  stress{};     // periodic cell: Σ d ⊗ F (xx, yy, xy, yx) of its pairs
       // The pair being evaluated: its springs of the last step, and where the search resumes.
       std::size_t last_begin = 0, last_end = 0, cursor = 0;
       bool        touched = false;
@@ -178,10 +198,15 @@ namespace softpack
     void compute_forces();
     /** The contacts of pairs [begin, end) of the list into @p chunk. */
     void evaluate_pairs(std::size_t begin, std::size_t end, ContactChunk &chunk) const;
-    void node_against_disc(std::size_t soft_body, std::size_t disc, ContactChunk &chunk) const;
-    void nodes_against_segments(std::size_t a, std::size_t b, double factor, ContactChunk &chunk) const;
+    /** The disc's centre is moved by (@p ox, @p oy) (an image shift) here and in faces_against_disc(). */
+    void node_against_disc(std::size_t soft_body, std::size_t disc, ContactChunk &chunk, double ox = 0,
+                           double oy = 0) const;
+    /** The nodes of soft body @p a, moved by (@p ox, @p oy) (an image shift), against the segments of @p b. */
+    void nodes_against_segments(std::size_t a, std::size_t b, double factor, ContactChunk &chunk, double ox = 0,
+                                double oy = 0) const;
     /** Settings::face_contacts: the Gauss points of soft body @p soft_body's faces against disc @p disc. */
-    void faces_against_disc(std::size_t soft_body, std::size_t disc, ContactChunk &chunk) const;
+    void faces_against_disc(std::size_t soft_body, std::size_t disc, ContactChunk &chunk, double ox = 0,
+                            double oy = 0) const;
     /**
      * The wall penalty on soft body @p b into the forces, wall forces @p w and records: at its
      * boundary nodes, or at its face points with Settings::face_contacts; which walls it touched.
@@ -189,6 +214,10 @@ namespace softpack
     std::array<bool, 4> soft_against_walls(std::size_t b, std::array<double, 4> &w);
     /** Rebuilds the pair list and carries the springs of the pairs that stay over to it. */
     void rebuild_pairs();
+    /** Periodic cell: each disc, and each soft body whose centroid left, back into the cell. */
+    void wrap_into_cell();
+    /** The affine strain of a step or a gas scaling on the walls, or on the cell. */
+    void strain_boundary(const AffineStep &affine);
     /** The contact law with normal stiffness @p k_normal, the tangential one in the law's ratio. */
     ContactLaw law_with_stiffness(double k_normal) const;
     /** @p law at one contact, its tangential spring @p key carried over from the last step. */
@@ -214,5 +243,7 @@ namespace softpack
     double              min_j = 1;
     std::size_t         min_j_body = 0;
     unsigned long       last_node_contacts = 0;
+    PeriodicCell *      cell = nullptr;
+    std::array<double, 3> contact_stress{}; // σ_xx, σ_yy, σ_xy of the pairs, periodic cells only
   };
 } // namespace softpack

@@ -67,6 +67,41 @@ namespace softpack
     }
 
     /**
+     * The lattice vector t = −h round(h⁻¹ d) that takes a difference d to its minimum image d + t
+     * (bit for bit what minimum_image() gives): the image shift of a pair of whole bodies.
+     */
+    void image_shift(const double dx, const double dy, double &tx, double &ty) const
+    {
+      if (diagonal)
+        {
+          tx = -(h00 * nearest_integer(i00 * dx));
+          ty = -(h11 * nearest_integer(i11 * dy));
+          return;
+        }
+      double sa, sb;
+      fractional(dx, dy, sa, sb);
+      const double na = nearest_integer(sa), nb = nearest_integer(sb);
+      tx = -(h00 * na + h01 * nb);
+      ty = -(h10 * na + h11 * nb);
+    }
+
+    /**
+     * The lattice vector t that wrap() would add to a point (0, 0 for a point inside): a soft
+     * body is wrapped as a whole, all its nodes by the t of its centroid.
+     */
+    void wrap_shift(const double x, const double y, double &tx, double &ty) const
+    {
+      double sa, sb;
+      fractional(x - x0, y - y0, sa, sb);
+      tx = ty = 0;
+      if (sa >= 0 && sa < 1 && sb >= 0 && sb < 1)
+        return;
+      const double na = std::floor(sa), nb = std::floor(sb);
+      tx = -(h00 * na + h01 * nb);
+      ty = -(h10 * na + h11 * nb);
+    }
+
+    /**
      * Moves a point into the cell (fractional coordinates in [0, 1)) by whole edge vectors; a
      * point already inside is left bit for bit as it is.
      */
