@@ -8,7 +8,8 @@
 // body wrapped as a whole), the forces on every node and on the disc equal those inside the
 // cell to round-off, the contacts' Love–Weber stress (what the servo reads) equals the inside
 // one and the network's, the centroids stay in the cell and the network carries the box with
-// its contact points in the cell. Last, a cell narrower than twice the broad phase's cutoff is
+// its contact points in the cell; the same with the contacts at the faces' Gauss points
+// (Contact integration = faces). Last, a cell narrower than twice the broad phase's cutoff is
 // refused with a message.
 #include <softpack/analysis/packing_metrics.h>
 #include <softpack/base/input_error.h>
@@ -32,7 +33,7 @@ namespace
 {
   const double R = 0.0025, rho = 2500, E = 5e6, nu = 0.495, k_n = 1e10, side = 12 * R;
 
-  MixtureSolver::Settings settings(const NeoHookean &law)
+  MixtureSolver::Settings settings(const NeoHookean &law, const bool faces = false)
   {
     MixtureSolver::Settings s;
     s.law.normal_stiffness     = k_n;
@@ -44,6 +45,7 @@ namespace
     s.mass_damping             = 0;
     s.internal_damping         = 2 * 0.5 * std::sqrt(law.shear_modulus() / rho) / R;
     s.skin                     = 0.1 * 2 * R;
+    s.face_contacts            = faces;
     s.time_step                = 2e-8; // a fiftieth of the soft limit of these Q2 bodies with the node penalty
     return s;
   }
@@ -78,7 +80,8 @@ namespace
     std::vector<int>        soft_index{0, -1, 1};
     std::unique_ptr<MixtureSolver> solver;
 
-    Scene(const SoftBodyTemplate &tpl, const NeoHookean &law, const double mx, const double my, const bool periodic)
+    Scene(const SoftBodyTemplate &tpl, const NeoHookean &law, const double mx, const double my, const bool periodic,
+          const bool faces = false)
       : shape(tpl)
       , soft(tpl, law, rho)
     {
@@ -105,7 +108,7 @@ namespace
       discs.vy    = {0, -0.01, 0};
       discs.omega = {0, 40.0, 0};
       domain      = periodic ? Domain{0, side, 0, side} : Domain{-side, 2 * side, -side, 2 * side};
-      solver      = std::make_unique<MixtureSolver>(discs, soft, soft_index, domain, settings(law));
+      solver      = std::make_unique<MixtureSolver>(discs, soft, soft_index, domain, settings(law, faces));
       if (periodic)
         {
           cell = PeriodicCell::rectangle(domain);
@@ -234,6 +237,19 @@ int main()
     check("Love-Weber of the network xy / inside", lw[2] / lw_in[2], 1, 1e-6);
     check("compression positive: sigma_xx, sigma_yy > 0", corner.solver->wall_stress_xx() > 0 && corner.solver->wall_stress_yy() > 0, 1, 0);
     check("max interpenetration / inside", corner.solver->max_interpenetration() / middle.solver->max_interpenetration(), 1, 1e-6);
+  }
+
+  std::printf("# Contact integration = faces (4 Gauss points per face): soft-disc at the face points, across the corner\n");
+  {
+    const SoftBodyTemplate curved(1, 2, 0, 4);
+    Scene inside(curved, law, 0.5 * side, 0.5 * side, true, true), across(curved, law, side, side, true, true);
+    inside.steps(n);
+    across.steps(n);
+    check("the bodies touch (network contacts: 0-1, 0-2)", across.solver->network().contacts.size(), 2, 0);
+    check("|node and disc forces - inside| / force < 1e-6", force_difference(across, inside) < 1e-6, 1, 0);
+    check("|soft nodes about their centroids - inside| / R < 1e-9", shape_difference(across, inside) < 1e-9, 1, 0);
+    check("stress_xx / inside", across.solver->wall_stress_xx() / inside.solver->wall_stress_xx(), 1, 1e-6);
+    check("stress_yy / inside", across.solver->wall_stress_yy() / inside.solver->wall_stress_yy(), 1, 1e-6);
   }
 
   std::printf("# A cell narrower than twice the broad phase's cutoff (2 bounding diameters + skin) is refused\n");
