@@ -206,8 +206,8 @@ namespace softpack
 
       const double sigma0 = r.confining_pressure(), sigma_n = normal_stress(p), gamma_dot = shear_rate(p);
       if (!solver.set_shear_rate(gamma_dot))
-        throw InputError("the entry 'Compression/Loading protocol' = simple shear needs hard discs in a periodic "
-                         "cell (Domain/Boundary = periodic, Particles/Soft fraction = 0)");
+        throw InputError("the entry 'Compression/Loading protocol' = simple shear needs a periodic cell "
+                         "(Domain/Boundary = periodic)");
       const double        dt         = r.time_step();
       const double        d_gamma    = gamma_dot * dt; // strain per step
       const unsigned long n_steps    = std::max(1L, std::lround(p.shear.shear_strain / d_gamma));

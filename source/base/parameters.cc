@@ -88,7 +88,7 @@ namespace softpack
                       "contacts (Love–Weber over the cell area), the cell stored in final.h5 and "
                       "checkpoints, and its network analysed as periodic (no wall cells). Hard discs and "
                       "mixtures (a soft body straddling a face is kept whole, wrapped by its centroid); "
-                      "Scene = isotropic compression, and simple shear for hard discs only; the cell must stay "
+                      "Scene = isotropic compression (Loading protocol = isotropic compression or simple shear); the cell must stay "
                       "wider than twice (largest diameter + Neighbour skin), so it needs enough particles "
                       "(about a dozen at the defaults; fewer are refused at the start).");
     prm.leave_subsection();
@@ -630,16 +630,6 @@ namespace softpack
       throw InputError(file + ": the entry 'Domain/Boundary' = periodic with 'Scene' = " + scene +
                        ": a periodic cell is for packings; allowed here: Boundary = walls, or Scene = "
                        "isotropic compression");
-    if (domain.boundary == DomainParameters::Boundary::periodic && particles.soft_fraction > 0. &&
-        compression.loading_protocol == "simple shear")
-      {
-        std::ostringstream s;
-        s << file << ": the entry 'Compression/Loading protocol' = simple shear with 'Particles/Soft fraction' = "
-          << particles.soft_fraction
-          << ": the shear of a periodic cell is for hard discs so far (a mixture is compressed isotropically); "
-             "allowed here: Soft fraction = 0, or Loading protocol = isotropic compression";
-        throw InputError(s.str());
-      }
     if (compression.loading_protocol == "simple shear")
       {
         // The shear stage: a periodic cell of hard discs under the stress servo.

@@ -171,6 +171,13 @@ namespace softpack
     affine_strain += std::max(std::abs(1 - s_x), std::abs(1 - s_y));
   }
 
+  void BodyPairList::apply_shear(const double g, const double c_y)
+  {
+    for (std::size_t i = 0; i < x_ref.size(); ++i)
+      x_ref[i] += g * (y_ref[i] - c_y);
+    affine_strain += std::abs(g); // a pair distance changes by at most |g| d_y ≤ |g| · cutoff
+  }
+
   void BodyPairList::save(StateArchive &c, const std::string &prefix) const
   {
     c.put_integers(prefix + "first", first);

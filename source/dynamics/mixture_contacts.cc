@@ -50,6 +50,7 @@ namespace softpack
     // bulge between two nodes, which a node-only check would not see. The geometry is
     // boundary_circle's, shared with the implicit solver; the law, history and records are here.
     constexpr unsigned int m = points_per_segment;
+    const double      gamma_dot = shear_rate();
     const std::size_t i = body_of_soft[b];
     const double      r = discs.radius[h], hx = discs.x[h] + ox, hy = discs.y[h] + oy; // the disc's image
     const int         lo = std::min<int>(i, h), hi = std::max<int>(i, h);
@@ -63,8 +64,9 @@ namespace softpack
         const double      w0 = p.w0, w1 = p.w1, nx = p.nx, ny = p.ny, tx = -ny, ty = nx;
         const double      overlap = p.overlap, a = r - 0.5 * overlap;
         const double vx = w0 * soft.vx[ka] + w1 * soft.vx[kc], vy = w0 * soft.vy[ka] + w1 * soft.vy[kc];
-        // Velocity of the boundary point relative to the disc's surface point under it.
-        const double rvx = vx - (discs.vx[h] - discs.omega[h] * a * ny);
+        // Velocity of the boundary point relative to the disc's surface point under it (in a
+        // sheared cell with the streaming velocity γ̇ a n_y of that point about the disc's centre).
+        const double rvx = vx - (discs.vx[h] - discs.omega[h] * a * ny) + gamma_dot * a * ny;
         const double rvy = vy - (discs.vy[h] + discs.omega[h] * a * nx);
         const double m_pt  = (w0 * soft.mass[ka] + w1 * soft.mass[kc]);
         const double m_eff = m_pt * discs.mass[h] / (m_pt + discs.mass[h]);
@@ -95,6 +97,7 @@ namespace softpack
     const int          lo = std::min<int>(i, h), hi = std::max<int>(i, h);
     const double       sign = (int(i) == hi) ? 1 : -1; // records: force by lo on hi
     const double       k_r = s.line_stiffness * soft.radius[b];
+    const double       gamma_dot = shear_rate();
     for (unsigned int f = 0; f < faces.n_faces; ++f)
       {
         const unsigned int *nodes = &faces.nodes[f * m];
@@ -130,8 +133,9 @@ namespace softpack
               }
             const double d = std::sqrt(e2), nx = dx / d, ny = dy / d, tx = -ny, ty = nx;
             const double overlap = r - d, a_r = r - 0.5 * overlap;
-            // Velocity of the boundary point relative to the disc's surface point under it.
-            const double rvx = vx - (discs.vx[h] - discs.omega[h] * a_r * ny);
+            // Velocity of the boundary point relative to the disc's surface point under it (and
+            // the streaming velocity of that point about the disc's centre).
+            const double rvx = vx - (discs.vx[h] - discs.omega[h] * a_r * ny) + gamma_dot * a_r * ny;
             const double rvy = vy - (discs.vy[h] + discs.omega[h] * a_r * nx);
             // The point's mass: its share of the boundary mass (as at the walls).
             const double m_pt  = std::max(0.0, faces.weight[fq] * mass_per_length);
@@ -233,7 +237,7 @@ namespace softpack
 
   void MixtureSolver::evaluate_pairs(const std::size_t begin, const std::size_t end, ContactChunk &c) const
   {
-    const double k_n = s.law.normal_stiffness, e_star = s.soft_contact_modulus;
+    const double k_n = s.law.normal_stiffness, e_star = s.soft_contact_modulus, gamma_dot = shear_rate();
     for (std::size_t p = begin; p < end; ++p)
       {
         c.last_begin = c.cursor = springs.begin(p);
@@ -259,7 +263,9 @@ namespace softpack
                 const double overlap = r_sum - d;
                 const double a_i = discs.radius[i] - 0.5 * overlap, a_j = discs.radius[j] - 0.5 * overlap;
                 const double spin = discs.omega[i] * a_i + discs.omega[j] * a_j;
-                const double rvx = discs.vx[j] - discs.vx[i] - spin * tx, rvy = discs.vy[j] - discs.vy[i] - spin * ty;
+                // In a sheared cell the centres' streaming velocities differ by γ̇ d_y along x.
+                const double rvx = discs.vx[j] - discs.vx[i] - spin * tx + gamma_dot * dy;
+                const double rvy = discs.vy[j] - discs.vy[i] - spin * ty;
                 const double m_eff = discs.mass[i] * discs.mass[j] / (discs.mass[i] + discs.mass[j]);
                 const auto   f =
                   spring_contact(c, spring_key::pair(i, j), s.law, overlap, rvx * nx + rvy * ny, rvx * tx + rvy * ty, m_eff);

@@ -162,6 +162,30 @@ namespace softpack
       affine.apply(domain);
   }
 
+  bool MixtureSolver::set_shear_rate(const double rate)
+  {
+    if (!cell || cell->a_y() != 0)
+      return false;
+    cell->set_shear_rate(rate);
+    return true;
+  }
+
+  double MixtureSolver::shear_rate() const
+  {
+    return cell ? cell->shear_rate() : 0.0;
+  }
+
+  void MixtureSolver::sllod_half_kick()
+  {
+    const double g = 0.5 * cell->shear_rate() * s.time_step;
+    for (const std::uint32_t i : rigid)
+      discs.vx[i] -= g * discs.vy[i];
+    parallel::for_each_chunk(soft.n_nodes(), node_chunk, [&](std::size_t, const std::size_t begin, const std::size_t end) {
+      for (std::size_t k = begin; k < end; ++k)
+        soft.vx[k] -= g * soft.vy[k];
+    });
+  }
+
   void MixtureSolver::initialise()
   {
     update_soft_bodies();
@@ -176,6 +200,9 @@ namespace softpack
     const auto   t0   = Clock::now();
     const double dt = s.time_step, half = 0.5 * dt;
     const std::size_t nn = soft.n_nodes();
+    const bool sheared = shear_rate() != 0;
+    if (sheared)
+      sllod_half_kick();
     disc_integration::kick_and_drift(discs, rigid, dt);
     parallel::for_each_chunk(nn, node_chunk, [&](std::size_t, const std::size_t begin, const std::size_t end) {
       for (std::size_t k = begin; k < end; ++k)
@@ -186,6 +213,21 @@ namespace softpack
           soft.y[k] += dt * soft.vy[k];
         }
     });
+    if (sheared)
+      {
+        // The streaming velocity over the step, about the cell's mid-height (where it is 0).
+        const double g = cell->shear_rate() * dt, c_y = domain.centre_y();
+        for (const std::uint32_t i : rigid)
+          discs.x[i] += g * (discs.y[i] - c_y);
+        parallel::for_each_chunk(nn, node_chunk, [&](std::size_t, const std::size_t begin, const std::size_t end) {
+          for (std::size_t k = begin; k < end; ++k)
+            soft.x[k] += g * (soft.y[k] - c_y);
+        });
+        cell->shear(g, c_y);
+        list.apply_shear(g, c_y);
+        cell->reduce_tilt(); // the same lattice: every pair's minimum image unchanged
+        domain = cell->bounding_box();
+      }
     if (rate_x != 0 || rate_y != 0)
       {
         const AffineStep affine(domain, rate_x, rate_y, dt);
@@ -214,6 +256,8 @@ namespace softpack
           soft.vy[k] += half * nfy[k] / soft.mass[k];
         }
     });
+    if (sheared)
+      sllod_half_kick();
     update_soft_bodies(); // mean velocities after the kick
     timers[3] += seconds_since(t2);
   }

@@ -9,7 +9,7 @@
 // cell to round-off, the contacts' Love–Weber stress (what the servo reads) equals the inside
 // one and the network's, the centroids stay in the cell and the network carries the box with
 // its contact points in the cell; the same with the contacts at the faces' Gauss points
-// (Contact integration = faces). Last, a cell narrower than twice the broad phase's cutoff is
+// (Contact integration = faces), and across the top face of a sheared cell. Last, a cell narrower than twice the broad phase's cutoff is
 // refused with a message.
 #include <softpack/analysis/packing_metrics.h>
 #include <softpack/base/input_error.h>
@@ -80,8 +80,9 @@ namespace
     std::vector<int>        soft_index{0, -1, 1};
     std::unique_ptr<MixtureSolver> solver;
 
+    /** @p tilt: b = (tilt·side, side), a sheared cell (what simple shear makes of it). */
     Scene(const SoftBodyTemplate &tpl, const NeoHookean &law, const double mx, const double my, const bool periodic,
-          const bool faces = false)
+          const bool faces = false, const double tilt = 0)
       : shape(tpl)
       , soft(tpl, law, rho)
     {
@@ -111,7 +112,7 @@ namespace
       solver      = std::make_unique<MixtureSolver>(discs, soft, soft_index, domain, settings(law, faces));
       if (periodic)
         {
-          cell = PeriodicCell::rectangle(domain);
+          cell = tilt == 0 ? PeriodicCell::rectangle(domain) : PeriodicCell(side, 0, tilt * side, side, 0, 0);
           solver->set_periodic_cell(cell);
         }
       solver->initialise();
@@ -250,6 +251,20 @@ int main()
     check("|soft nodes about their centroids - inside| / R < 1e-9", shape_difference(across, inside) < 1e-9, 1, 0);
     check("stress_xx / inside", across.solver->wall_stress_xx() / inside.solver->wall_stress_xx(), 1, 1e-6);
     check("stress_yy / inside", across.solver->wall_stress_yy() / inside.solver->wall_stress_yy(), 1, 1e-6);
+  }
+
+  std::printf("# A sheared cell, b = (0.3 side, side): body 0 on its top face, the images shifted by b\n");
+  {
+    Scene sheared(shape, law, 0.65 * side, side, true, false, 0.3);
+    sheared.steps(n);
+    check("the bodies touch (network contacts: 0-1, 0-2)", sheared.solver->network().contacts.size(), 2, 0);
+    check("|node and disc forces - rectangle, inside| / force < 1e-6", force_difference(sheared, middle) < 1e-6, 1, 0);
+    check("|soft nodes about their centroids - inside| / R < 1e-9", shape_difference(sheared, middle) < 1e-9, 1, 0);
+    check("stress_xx / rectangle, inside", sheared.solver->wall_stress_xx() / middle.solver->wall_stress_xx(), 1, 1e-6);
+    bool inside = true;
+    for (std::size_t i = 0; i < 3; ++i)
+      inside = inside && in_cell(sheared.cell, sheared.discs.x[i], sheared.discs.y[i]);
+    check("every centroid in the sheared cell", inside, 1, 0);
   }
 
   std::printf("# A cell narrower than twice the broad phase's cutoff (2 bounding diameters + skin) is refused\n");

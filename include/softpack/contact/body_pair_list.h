@@ -32,6 +32,8 @@ namespace softpack
     bool needs_rebuild(const std::vector<double> &x, const std::vector<double> &y,
                        const std::vector<double> &r) const;
     void apply_affine(double s_x, double s_y, double c_x, double c_y);
+    /** A simple shear of the references: x += g (y − c_y) (the cell's, PeriodicCell::shear). */
+    void apply_shear(double g, double c_y);
     /** Pairs by the minimum image in @p cell (owned by the caller, strained in place); null: walls. */
     void set_periodic(const PeriodicCell *cell) { periodic = cell; }
     std::size_t   n_pairs() const { return first.size(); }

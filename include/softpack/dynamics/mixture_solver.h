@@ -96,6 +96,16 @@ namespace softpack
     const PeriodicCell *periodic_cell() const override { return cell; }
 
     /**
+     * Simple shear at @p rate γ̇ (periodic cell only, else false), as DemSolver's: each step tilts
+     * b by γ̇ Δt b_y and moves every disc centre and every soft node by γ̇ Δt (y − y_c) along x
+     * (the nodes at their unwrapped positions, so a body straddling a face is sheared as one
+     * piece), velocities peculiar with the SLLOD half kicks, the Lees–Edwards flip past
+     * |b_x| = a_x/2. The contacts add the streaming velocity difference of their two points.
+     */
+    bool   set_shear_rate(double rate) override;
+    double wall_stress_xy() const override { return cell ? contact_stress[2] : 0.0; }
+
+    /**
      * The whole state the next step needs (discs, soft nodes, domain, nodal forces, tangential
      * springs, broad phase, wall forces, the last contact records, timers), under "mixture/";
      * load() replaces initialise() on a restart.
@@ -218,6 +228,10 @@ namespace softpack
     void wrap_into_cell();
     /** The affine strain of a step or a gas scaling on the walls, or on the cell. */
     void strain_boundary(const AffineStep &affine);
+    /** v_x −= ½ γ̇ Δt v_y on every disc and node: half of the SLLOD term of a sheared cell. */
+    void sllod_half_kick();
+    /** γ̇ of the cell's shear (0: none, or between walls). */
+    double shear_rate() const;
     /** The contact law with normal stiffness @p k_normal, the tangential one in the law's ratio. */
     ContactLaw law_with_stiffness(double k_normal) const;
     /** @p law at one contact, its tangential spring @p key carried over from the last step. */
