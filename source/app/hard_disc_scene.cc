@@ -38,16 +38,8 @@ namespace softpack
             first_step = saved.step;
           }
 
-        law.normal_stiffness     = p.contact.normal_modulus;
-        law.tangential_stiffness = p.contact.stiffness_ratio * p.contact.normal_modulus;
-        law.friction             = p.contact.friction_coefficient;
-        law.damping_ratio        = ContactLaw::damping_ratio_from_restitution(p.contact.restitution);
-
-        const double d_min = p.particles.mean_diameter * (1 - p.particles.diameter_spread);
-        const double m_min = std::min(p.particles.density * M_PI * d_min * d_min / 4,
-                                      *std::min_element(discs.mass.begin(), discs.mass.end()));
-        estimate = estimate_time_step(m_min, law.normal_stiffness, law.tangential_stiffness, law.damping_ratio,
-                                      p.time_integration.safety_factor);
+        law = hookean_contact_law(p.contact); // the walls' penalty
+        estimate = hard_disc_time_step(p.particles, discs.mass, law, p.time_integration.safety_factor);
         critical_time_step = estimate.critical;
         safety             = p.time_integration.safety_factor;
         sigma0             = p.compression.confining_pressure;

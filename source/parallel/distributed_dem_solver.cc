@@ -9,6 +9,7 @@
 #include <softpack/contact/hertz_mindlin.h>
 #include <softpack/contact/hookean_disc_law.h>
 #include <softpack/dynamics/disc_integration.h>
+#include <softpack/dynamics/wall_contacts.h>
 #include <softpack/parallel/distributed_dem_solver.h>
 #include <softpack/scene/scene_archive.h>
 
@@ -831,25 +832,7 @@ namespace softpack
         net.contacts.push_back({int(i), int(j), d.x[i] + a_i * nx, d.y[i] + a_i * ny, loaded_fx[p], loaded_fy[p], f_n,
                                 overlap});
       }
-    const double k_n = law.normal_stiffness;
-    for (std::size_t i = 0; i < d.size(); ++i)
-      {
-        const double r   = d.radius[i];
-        const double c_i = 2 * law.damping_ratio * std::sqrt(k_n * d.mass[i]);
-        auto add = [&](int wall, double overlap, double v_normal, double nwx, double nwy) {
-          if (overlap <= 0)
-            return;
-          const double f = std::max(0.0, k_n * overlap - c_i * v_normal);
-          if (f <= 0)
-            return;
-          const double l = r - 0.5 * overlap;
-          net.contacts.push_back({int(i), wall, d.x[i] - l * nwx, d.y[i] - l * nwy, -f * nwx, -f * nwy, f, overlap});
-        };
-        add(wall_left, r - (d.x[i] - domain.x_min), d.vx[i], 1, 0);
-        add(wall_right, r - (domain.x_max - d.x[i]), -d.vx[i], -1, 0);
-        add(wall_bottom, r - (d.y[i] - domain.y_min), d.vy[i], 0, 1);
-        add(wall_top, r - (domain.y_max - d.y[i]), -d.vy[i], 0, -1);
-      }
+    append_wall_contacts(net, d, domain, law);
     return net;
   }
 

@@ -1,7 +1,12 @@
 #pragma once
 
+#include <vector>
+
 namespace softpack
 {
+  struct ContactLaw;
+  struct ParticleParameters;
+
   /**
    * @brief The critical time step of velocity Verlet on the stiffest disc contact.
    *
@@ -25,4 +30,14 @@ namespace softpack
                                       double tangential_stiffness,
                                       double damping_ratio,
                                       double safety_factor);
+
+  /**
+   * The time step of a hard-disc packing under @p law: estimate_time_step on the lightest disc
+   * it can hold, the smallest the Particles entries allow or a lighter one in @p mass (a packing
+   * read from a snapshot). Shared by the threaded and the MPI hard-disc scenes.
+   */
+  TimeStepEstimate hard_disc_time_step(const ParticleParameters &particles,
+                                       const std::vector<double> &mass,
+                                       const ContactLaw          &law,
+                                       double                     safety_factor);
 } // namespace softpack
