@@ -207,12 +207,14 @@ namespace softpack
                       "that lifts the soft limit to the hard-disc one (1 if it is already above). The "
                       "internal damping keeps its ratio. 0 or [1, 1e6]; doc/performance.md charts its effect.");
     prm.declare_entry("Contact integration", "nodes", Selection("nodes|faces"),
-                      "In packings, where the soft–wall and soft–disc penalties act. nodes: soft–wall at the "
-                      "boundary nodes (penalty per tributary length), soft–disc at 8 midpoint-rule points per "
-                      "straight segment between boundary nodes; faces: at Contact quadrature points Gauss "
-                      "points on each curved boundary face, the force spread to the face's nodes by the shape "
-                      "functions (the consistent load), smooth as the boundary slides past a corner or a disc. "
-                      "Soft–soft is node against segment either way. The single grain's walls are along the "
+                      "In packings, where the soft penalties act. nodes: soft–wall at the boundary nodes "
+                      "(penalty per tributary length), soft–disc at 8 midpoint-rule points per straight "
+                      "segment between boundary nodes, soft–soft each body's nodes against the other's "
+                      "segments; faces: at Contact quadrature points Gauss points on each curved boundary "
+                      "face, the force spread to the face's nodes by the shape functions (the consistent "
+                      "load), soft–soft against the other body's curved faces (reaction at the closest "
+                      "point, both ways at half the penalty), smooth as the boundary slides past a corner, a "
+                      "disc or another body. The single grain's walls are along the "
                       "faces either way: nodes keeps its own rule (degree + 2 points, current length), faces "
                       "takes these points and the reference length, both solvers.");
     prm.declare_entry("Contact quadrature points", "8", Integer(1, 12),

@@ -216,6 +216,111 @@ namespace softpack
       }
   }
 
+  void MixtureSolver::faces_against_faces(const std::size_t A, const std::size_t B, const double factor,
+                                          ContactChunk &c) const
+  {
+    // The Gauss points of soft body A's faces inside soft body B, against B's curved faces: the
+    // closest point x* of B's boundary to the point p, the normal n = (x* − p)/|x* − p| (B's face
+    // normal there), the overlap |x* − p|; the force on p to A's face nodes by N_a(ξ_q), its
+    // reaction at x* to B's face nodes by L_b(ξ*) (doc/theory.md, "Soft against soft along the
+    // faces"); a tangential spring per (A, face, point, B).
+    const auto        &tpl   = soft.shape();
+    const auto        &faces = tpl.contact_faces;
+    const FaceCurve   &curve = *face_curve;
+    const unsigned int m     = faces.nodes_per_face;
+    const std::size_t  ia = body_of_soft[A], ib = body_of_soft[B];
+    const std::size_t  oa = soft.first_node(A), ob = soft.first_node(B);
+    const int          lo = std::min<int>(ia, ib), hi = std::max<int>(ia, ib);
+    const double       sign = (int(ia) == hi) ? 1 : -1; // the force on A's point is by B on A
+    const double reach_b = bound_r[ib] + 1e-3 * bound_r[ib], reach_a = bound_r[ia] + 1e-3 * bound_r[ia];
+    // A face's curve lies within Λ M of its node 0, M = max_a |x_a − x_0|, Λ = max Σ|L_a| ≤ 2
+    // (the Lebesgue constant of the Gauss–Lobatto points, degree ≤ 4): the faces of B that can
+    // reach into A's bounding circle.
+    auto face_reach = [&](const std::size_t o, const unsigned int f, const double cx, const double cy, const double r) {
+      const unsigned int *nodes = &faces.nodes[f * m];
+      const double        x0 = soft.x[o + nodes[0]], y0 = soft.y[o + nodes[0]];
+      double              m2 = 0;
+      for (unsigned int a = 1; a < m; ++a)
+        {
+          const double ex = soft.x[o + nodes[a]] - x0, ey = soft.y[o + nodes[a]] - y0;
+          m2 = std::max(m2, ex * ex + ey * ey);
+        }
+      const double reach = r + 2 * std::sqrt(m2), dx = x0 - cx, dy = y0 - cy;
+      return dx * dx + dy * dy < reach * reach;
+    };
+    thread_local std::vector<unsigned int> near;
+    near.clear();
+    for (unsigned int f = 0; f < faces.n_faces; ++f)
+      if (face_reach(ob, f, bound_x[ia], bound_y[ia], reach_a))
+        near.push_back(f);
+    if (near.empty())
+      return;
+    const double *xb = soft.x.data() + ob, *yb = soft.y.data() + ob;
+    const double  k_r = factor * s.line_stiffness * soft.radius[A];
+    double        L[5], dL[5], d2L[5];
+    for (unsigned int f = 0; f < faces.n_faces; ++f)
+      {
+        if (!face_reach(oa, f, bound_x[ib], bound_y[ib], reach_b))
+          continue;
+        const unsigned int *nodes = &faces.nodes[f * m];
+        for (unsigned int q = 0; q < faces.n_points; ++q)
+          {
+            const std::size_t fq = f * faces.n_points + q;
+            const double     *N  = &faces.value[fq * m];
+            double            px = 0, py = 0;
+            for (unsigned int a = 0; a < m; ++a)
+              px += N[a] * soft.x[oa + nodes[a]], py += N[a] * soft.y[oa + nodes[a]];
+            if ((px - bound_x[ib]) * (px - bound_x[ib]) + (py - bound_y[ib]) * (py - bound_y[ib]) >= reach_b * reach_b)
+              continue;
+            // The closest point of B's boundary (the first face wins a tie: a shared vertex).
+            FaceCurve::Closest best{};
+            best.distance2 = std::numeric_limits<double>::max();
+            unsigned int best_f = 0;
+            for (const unsigned int g : near)
+              {
+                const auto cl = curve.closest(xb, yb, &faces.nodes[g * m], px, py);
+                if (cl.distance2 < best.distance2)
+                  best = cl, best_f = g;
+              }
+            // Inside B where p lies behind B's outward normal at x*: the tangent dx/dξ turned
+            // clockwise, times the face's direction.
+            const double orient = curve.orientation(best_f);
+            if (((px - best.x) * best.ty - (py - best.y) * best.tx) * orient >= 0)
+              continue;
+            const double overlap = std::sqrt(best.distance2);
+            if (overlap <= 0 || overlap > 0.5 * bound_r[ib])
+              continue;
+            const double nx = (best.x - px) / overlap, ny = (best.y - py) / overlap, tx = -ny, ty = nx;
+            curve.shape(best.xi, L, dL, d2L);
+            const unsigned int *nodes_b = &faces.nodes[best_f * m];
+            double vx = 0, vy = 0, mass_a = 0, mass_b = 0;
+            for (unsigned int a = 0; a < m; ++a)
+              {
+                const std::size_t ka = oa + nodes[a], kb = ob + nodes_b[a];
+                vx += N[a] * soft.vx[ka] - L[a] * soft.vx[kb], vy += N[a] * soft.vy[ka] - L[a] * soft.vy[kb];
+                mass_a += N[a] * soft.mass[ka] / tpl.boundary_node_length[nodes[a]];
+                mass_b += L[a] * soft.mass[kb] / tpl.boundary_node_length[nodes_b[a]];
+              }
+            // The two points' masses: their shares of the boundary mass over the point's
+            // length w_q R_A (on B, w_q R_A / R_B of its reference length).
+            const double m_a = std::max(0.0, faces.weight[fq] * mass_a);
+            const double m_b = std::max(0.0, faces.weight[fq] * soft.radius[A] / soft.radius[B] * mass_b);
+            const double m_eff = m_a + m_b > 0 ? m_a * m_b / (m_a + m_b) : 0;
+            const auto   fc = spring_contact(c, spring_key::point((A * faces.n_faces + f) * faces.n_points + q, int(ib)),
+                                           law_with_stiffness(k_r * faces.weight[fq]), overlap, vx * nx + vy * ny,
+                                           vx * tx + vy * ty, m_eff);
+            const double fx = fc.normal * nx + fc.tangential * tx, fy = fc.normal * ny + fc.tangential * ty;
+            for (unsigned int a = 0; a < m; ++a)
+              c.node_forces.push_back({std::uint32_t(oa + nodes[a]), N[a] * fx, N[a] * fy});
+            for (unsigned int a = 0; a < m; ++a)
+              c.node_forces.push_back({std::uint32_t(ob + nodes_b[a]), -(L[a] * fx), -(L[a] * fy)});
+            c.records.push_back(
+              {lo, hi, 0.5 * (px + best.x), 0.5 * (py + best.y), sign * fx, sign * fy, fc.normal, overlap});
+            c.touched = true;
+          }
+      }
+  }
+
   void MixtureSolver::ContactChunk::clear()
   {
     node_forces.clear();
@@ -264,8 +369,10 @@ namespace softpack
               {
                 if (si >= 0 && sj >= 0)
                   {
-                    nodes_against_segments(si, sj, 0.5, c);
-                    nodes_against_segments(sj, si, 0.5, c);
+                    if (s.face_contacts)
+                      faces_against_faces(si, sj, 0.5, c), faces_against_faces(sj, si, 0.5, c);
+                    else
+                      nodes_against_segments(si, sj, 0.5, c), nodes_against_segments(sj, si, 0.5, c);
                   }
                 else if (si >= 0)
                   s.face_contacts ? faces_against_disc(si, j, c) : node_against_disc(si, j, c);

@@ -33,6 +33,8 @@ namespace softpack
   {
     if (s.face_contacts && soft.shape().contact_faces.n_points == 0)
       throw std::logic_error("MixtureSolver: face contacts need a template built with contact face points");
+    if (s.face_contacts)
+      face_curve.emplace(soft.shape().contact_faces);
     body_of_soft.assign(soft.n_bodies(), 0);
     for (std::size_t i = 0; i < soft_index.size(); ++i)
       if (soft_index[i] >= 0)
@@ -539,7 +541,7 @@ namespace softpack
           {
             b                      = std::uint32_t(spring_key::other_of(key));
             const std::size_t node = spring_key::point_of(key);
-            if (s.face_contacts && soft_index.at(b) < 0) // a face point against a disc: (body, face, q)
+            if (s.face_contacts) // a face point against a disc or a soft body: (body, face, q)
               a = std::uint32_t(body_of_soft.at(
                 node / (std::size_t(soft.shape().contact_faces.n_faces) * soft.shape().contact_faces.n_points)));
             else

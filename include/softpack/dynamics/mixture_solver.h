@@ -4,6 +4,7 @@
 #include <softpack/contact/body_pair_list.h>
 #include <softpack/contact/boundary_circle.h>
 #include <softpack/contact/contact_law.h>
+#include <softpack/contact/face_curve.h>
 #include <softpack/contact/tangential_springs.h>
 #include <softpack/dynamics/packing_solver.h>
 #include <softpack/scene/disc_system.h>
@@ -12,6 +13,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,7 +42,10 @@ namespace softpack
    * boundary face (SoftBodyTemplate::contact_faces), at the face's FE interpolation of the nodes
    * (the curved face), with the penalty k_n/D̄ times the point's reference length w_q R and the
    * force spread to the face's nodes by their shape functions (the consistent load); a tangential
-   * spring per (face point, disc). Soft–soft stays node against segment.
+   * spring per (face point, disc). Soft–soft too: the Gauss points of each body's faces against
+   * the other's curved faces (the closest point of the curve, FaceCurve), in two passes of half
+   * the penalty each, the force on the point's face nodes and its reaction on the other face's
+   * nodes at the closest point, both by the shape functions; a spring per (face point, other body).
    *
    * Damping: −α m v on every disc and node (Rayleigh α), the contact dashpots (restitution), and
    * on the nodes of each soft body −α_int m (v − v_rigid), v_rigid the body's rigid motion
@@ -180,6 +185,11 @@ namespace softpack
     void evaluate_pairs(std::size_t begin, std::size_t end, ContactChunk &chunk) const;
     void node_against_disc(std::size_t soft_body, std::size_t disc, ContactChunk &chunk) const;
     void nodes_against_segments(std::size_t a, std::size_t b, double factor, ContactChunk &chunk) const;
+    /**
+     * Settings::face_contacts: the Gauss points of soft body @p a's faces against the curved faces
+     * of soft body @p b, with @p factor times the penalty (one of the two passes).
+     */
+    void faces_against_faces(std::size_t a, std::size_t b, double factor, ContactChunk &chunk) const;
     /** Settings::face_contacts: the Gauss points of soft body @p soft_body's faces against disc @p disc. */
     void faces_against_disc(std::size_t soft_body, std::size_t disc, ContactChunk &chunk) const;
     /**
@@ -201,6 +211,7 @@ namespace softpack
     std::vector<std::size_t> body_of_soft;
     Domain &           domain;
     Settings           s;
+    std::optional<FaceCurve> face_curve; // Settings::face_contacts: the faces between their Gauss points
 
     std::vector<double> bound_x, bound_y, bound_r; // bounding circles of all bodies
     BodyPairList        list;
