@@ -77,6 +77,29 @@ namespace softpack
         }
     for (auto &d : direction)
       d = d > 0 ? 1 : -1;
+    // Faces meet at their vertex nodes (a = 0: ξ = 0, a = 1: ξ = 1), two at each.
+    next.assign(2 * faces.n_faces, {faces.n_faces, 0});
+    for (unsigned int f = 0; f < faces.n_faces; ++f)
+      for (unsigned int e = 0; e < 2; ++e)
+        for (unsigned int g = 0; g < faces.n_faces; ++g)
+          for (unsigned int e2 = 0; e2 < 2; ++e2)
+            if (g != f && faces.nodes[g * m + e2] == faces.nodes[f * m + e])
+              next[2 * f + e] = {g, e2};
+    for (const auto &n : next)
+      if (n.first == faces.n_faces)
+        throw std::logic_error("FaceCurve: a boundary vertex with one face");
+    d_end.assign(2 * m, 0);
+    for (unsigned int e = 0; e < 2; ++e)
+      shape(e, N.data(), &d_end[e * m], d2N.data());
+  }
+
+  std::array<double, 2> FaceCurve::end_tangent(const double *x, const double *y, const unsigned int *nodes,
+                                               const unsigned int end) const
+  {
+    double tx = 0, ty = 0;
+    for (unsigned int a = 0; a < m; ++a)
+      tx += d_end[end * m + a] * x[nodes[a]], ty += d_end[end * m + a] * y[nodes[a]];
+    return {{tx, ty}};
   }
 
   void FaceCurve::shape(const double xi, double *value, double *d1, double *d2) const

@@ -287,6 +287,13 @@ namespace softpack
             const double orient = curve.orientation(best_f);
             if (((px - best.x) * best.ty - (py - best.y) * best.tx) * orient >= 0)
               continue;
+            if (best.xi == 0 || best.xi == 1) // at a vertex: behind the neighbour face's normal too
+              {
+                const auto [g, e] = curve.neighbour(best_f, best.xi == 1);
+                const auto t      = curve.end_tangent(xb, yb, &faces.nodes[g * m], e);
+                if (((px - best.x) * t[1] - (py - best.y) * t[0]) * curve.orientation(g) >= 0)
+                  continue;
+              }
             const double overlap = std::sqrt(best.distance2);
             if (overlap <= 0 || overlap > 0.5 * bound_r[ib])
               continue;

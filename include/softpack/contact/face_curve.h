@@ -2,6 +2,8 @@
 
 #include <softpack/soft/soft_body_template.h>
 
+#include <array>
+#include <utility>
 #include <vector>
 
 namespace softpack
@@ -31,6 +33,18 @@ namespace softpack
     /** +1 where face @p f's ξ runs anticlockwise along the boundary, −1 where it runs clockwise. */
     double orientation(const unsigned int f) const { return direction[f]; }
 
+    /**
+     * The face that shares end @p end (0: ξ = 0, 1: ξ = 1) of face @p f, and which of its ends
+     * that is: at a vertex the boundary's inside is behind both faces' normals.
+     */
+    std::pair<unsigned int, unsigned int> neighbour(const unsigned int f, const unsigned int end) const
+    {
+      return next[2 * f + end];
+    }
+
+    /** dx/dξ of face @p f at its end @p end (0 or 1), the face's nodes at (@p x, @p y)[@p nodes[a]]. */
+    std::array<double, 2> end_tangent(const double *x, const double *y, const unsigned int *nodes, unsigned int end) const;
+
     struct Closest
     {
       double xi;        // the curve's parameter there
@@ -50,5 +64,7 @@ namespace softpack
     unsigned int        m = 0;
     std::vector<double> support;   // ξ of each face node
     std::vector<double> direction; // per face
+    std::vector<std::pair<unsigned int, unsigned int>> next; // [2 f + end]: (face, its end) at that vertex
+    std::vector<double> d_end;     // [end * m + a]: dL_a/dξ at ξ = end
   };
 } // namespace softpack
