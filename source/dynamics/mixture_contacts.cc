@@ -233,54 +233,77 @@ namespace softpack
     const int          lo = std::min<int>(ia, ib), hi = std::max<int>(ia, ib);
     const double       sign = (int(ia) == hi) ? 1 : -1; // the force on A's point is by B on A
     const double reach_b = bound_r[ib] + 1e-3 * bound_r[ib], reach_a = bound_r[ia] + 1e-3 * bound_r[ia];
-    // A face's curve lies within Λ M of its node 0, M = max_a |x_a − x_0|, Λ = max Σ|L_a| ≤ 2
-    // (the Lebesgue constant of the Gauss–Lobatto points, degree ≤ 4): the faces of B that can
-    // reach into A's bounding circle.
-    auto face_reach = [&](const std::size_t o, const unsigned int f, const double cx, const double cy, const double r) {
-      const unsigned int *nodes = &faces.nodes[f * m];
-      const double        x0 = soft.x[o + nodes[0]], y0 = soft.y[o + nodes[0]];
-      double              m2 = 0;
-      for (unsigned int a = 1; a < m; ++a)
-        {
-          const double ex = soft.x[o + nodes[a]] - x0, ey = soft.y[o + nodes[a]] - y0;
-          m2 = std::max(m2, ex * ex + ey * ey);
-        }
-      const double reach = r + 2 * std::sqrt(m2), dx = x0 - cx, dy = y0 - cy;
-      return dx * dx + dy * dy < reach * reach;
+    // A face's curve lies within its bulge β of its chord (FaceCurve::bulge), so its distance
+    // from a point is at least the chord's less β: the faces of B that can reach into A's
+    // bounding circle (their chords kept), and per point only those that can be the closest are
+    // projected on.
+    struct Chord
+    {
+      unsigned int f;
+      double       x0, y0, ex, ey, inv_e2, bulge;
+      double       distance2(const double px, const double py) const // to the chord segment
+      {
+        const double t = std::clamp(((px - x0) * ex + (py - y0) * ey) * inv_e2, 0.0, 1.0);
+        const double dx = px - x0 - t * ex, dy = py - y0 - t * ey;
+        return dx * dx + dy * dy;
+      }
     };
-    thread_local std::vector<unsigned int> near;
+    auto chord_of = [&](const double *x, const double *y, const unsigned int f) {
+      const unsigned int *nodes = &faces.nodes[f * m];
+      const double        ex = x[nodes[1]] - x[nodes[0]], ey = y[nodes[1]] - y[nodes[0]];
+      return Chord{f, x[nodes[0]], y[nodes[0]], ex, ey, 1 / (ex * ex + ey * ey), curve.bulge(x, y, nodes)};
+    };
+    auto reaches = [](const Chord &ch, const double cx, const double cy, const double r) {
+      return ch.distance2(cx, cy) < (r + ch.bulge) * (r + ch.bulge);
+    };
+    const double *xa = soft.x.data() + oa, *ya = soft.y.data() + oa;
+    const double *xb = soft.x.data() + ob, *yb = soft.y.data() + ob;
+    thread_local std::vector<Chord>  near;
+    thread_local std::vector<double> chord_d2;
     near.clear();
     for (unsigned int f = 0; f < faces.n_faces; ++f)
-      if (face_reach(ob, f, bound_x[ia], bound_y[ia], reach_a))
-        near.push_back(f);
+      if (const Chord ch = chord_of(xb, yb, f); reaches(ch, bound_x[ia], bound_y[ia], reach_a))
+        near.push_back(ch);
     if (near.empty())
       return;
-    const double *xb = soft.x.data() + ob, *yb = soft.y.data() + ob;
-    const double  k_r = factor * s.line_stiffness * soft.radius[A];
-    double        L[5], dL[5], d2L[5];
+    chord_d2.resize(near.size());
+    const double k_r = factor * s.line_stiffness * soft.radius[A];
+    double       L[5], dL[5], d2L[5];
     for (unsigned int f = 0; f < faces.n_faces; ++f)
       {
-        if (!face_reach(oa, f, bound_x[ib], bound_y[ib], reach_b))
-          continue;
         const unsigned int *nodes = &faces.nodes[f * m];
+        if (!reaches(chord_of(xa, ya, f), bound_x[ib], bound_y[ib], reach_b))
+          continue;
         for (unsigned int q = 0; q < faces.n_points; ++q)
           {
             const std::size_t fq = f * faces.n_points + q;
             const double     *N  = &faces.value[fq * m];
             double            px = 0, py = 0;
             for (unsigned int a = 0; a < m; ++a)
-              px += N[a] * soft.x[oa + nodes[a]], py += N[a] * soft.y[oa + nodes[a]];
+              px += N[a] * xa[nodes[a]], py += N[a] * ya[nodes[a]];
             if ((px - bound_x[ib]) * (px - bound_x[ib]) + (py - bound_y[ib]) * (py - bound_y[ib]) >= reach_b * reach_b)
               continue;
-            // The closest point of B's boundary (the first face wins a tie: a shared vertex).
-            FaceCurve::Closest best{};
-            best.distance2 = std::numeric_limits<double>::max();
-            unsigned int best_f = 0;
-            for (const unsigned int g : near)
+            // The closest point of B's boundary: first on the face with the nearest chord, then on
+            // those whose chord distance less β is below the best distance so far (a tie, at a
+            // shared vertex, goes to the face projected first).
+            std::size_t first = 0;
+            for (std::size_t j = 0; j < near.size(); ++j)
               {
-                const auto cl = curve.closest(xb, yb, &faces.nodes[g * m], px, py);
+                chord_d2[j] = near[j].distance2(px, py);
+                if (chord_d2[j] < chord_d2[first])
+                  first = j;
+              }
+            FaceCurve::Closest best   = curve.closest(xb, yb, &faces.nodes[near[first].f * m], px, py);
+            unsigned int       best_f = near[first].f;
+            double             best_d = std::sqrt(best.distance2);
+            for (std::size_t j = 0; j < near.size(); ++j)
+              {
+                const double reach = near[j].bulge + best_d; // the face is no nearer beyond it
+                if (j == first || chord_d2[j] >= reach * reach)
+                  continue;
+                const auto cl = curve.closest(xb, yb, &faces.nodes[near[j].f * m], px, py);
                 if (cl.distance2 < best.distance2)
-                  best = cl, best_f = g;
+                  best = cl, best_f = near[j].f, best_d = std::sqrt(cl.distance2);
               }
             // Inside B where p lies behind B's outward normal at x*: the tangent dx/dξ turned
             // clockwise, times the face's direction.

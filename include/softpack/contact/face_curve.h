@@ -45,6 +45,14 @@ namespace softpack
     /** dx/dξ of face @p f at its end @p end (0 or 1), the face's nodes at (@p x, @p y)[@p nodes[a]]. */
     std::array<double, 2> end_tangent(const double *x, const double *y, const unsigned int *nodes, unsigned int end) const;
 
+    /**
+     * A bound on the distance of the face's curve from its chord x_0 x_1: the curve less the chord
+     * is Σ_a L_a(ξ) (x_a − chord(ξ_a)); for Q2 that is N_2(ξ) (x_2 − (x_0 + x_1)/2) with
+     * 0 ≤ N_2 ≤ 1, else at most 2 max_a |x_a − chord(ξ_a)| (2 bounds the Lebesgue constant of
+     * the Gauss–Lobatto points up to degree 4). So |p − curve| ≥ |p − chord| − bulge.
+     */
+    double bulge(const double *x, const double *y, const unsigned int *nodes) const;
+
     struct Closest
     {
       double xi;        // the curve's parameter there
@@ -56,13 +64,17 @@ namespace softpack
     /**
      * The point of the curve through the nodes (@p x[@p nodes[a]], @p y[@p nodes[a]]) closest to
      * (@p px, @p py): Newton on |x(ξ) − p|² from the chord's foot, ξ kept in [0, 1] (an end
-     * when the foot is beyond it). Fixed work per call: the same bits on any thread.
+     * when the foot is beyond it). Fixed work per call (3 steps): the same bits on any thread.
      */
     Closest closest(const double *x, const double *y, const unsigned int *nodes, double px, double py) const;
 
   private:
+    /** closest() for Q2 faces, on the face's polynomial coefficients. */
+    Closest closest_q2(const double *x, const double *y, const unsigned int *nodes, double px, double py) const;
+
     unsigned int        m = 0;
     std::vector<double> support;   // ξ of each face node
+    std::vector<double> inverse_gap; // [a m + b]: 1/(ξ_a − ξ_b)
     std::vector<double> direction; // per face
     std::vector<std::pair<unsigned int, unsigned int>> next; // [2 f + end]: (face, its end) at that vertex
     std::vector<double> d_end;     // [end * m + a]: dL_a/dξ at ξ = end
