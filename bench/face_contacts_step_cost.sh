@@ -3,7 +3,8 @@
 # N bodies (default 200), kappa = 0.4, mu = 0.1, the packing template (Q2, 0 + 2 boundary
 # refinements), one thread, the same gas compressed for STEPS steps (default 60000) by each, one
 # after the other in this script (ratios; the machine may be shared). Prints µs per step, per
-# soft-body-step and the contact share, and the state reached (phi, z, wall stress).
+# soft-body-step and the contact share, and the state reached (phi, z, wall stress); with faces
+# the soft–soft contacts are along the faces too.
 # Usage: bench/face_contacts_step_cost.sh [N] [STEPS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -38,12 +39,15 @@ subsection Output
   set Testing = true
 end
 PRM
-  "$softpack" run "$work/$variant.prm" > "$work/$variant.log" 2>&1 || true
-  python3 - "$work/$variant/summary.json" "$variant" <<'PY'
+  # CPU seconds of the run beside the wall ones: on a shared machine the wall time per step
+  # follows the load, the CPU time much less.
+  TIMEFORMAT=%U; { time "$softpack" run "$work/$variant.prm" > "$work/$variant.log" 2>&1 || true; } 2> "$work/$variant.cpu"
+  python3 - "$work/$variant/summary.json" "$variant" "$work/$variant.cpu" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1])); v = sys.argv[2]
 us = 1e6 * s["wall_seconds"] / s["steps"]
-print(f"{v:7s} steps {s['steps']:7d}  {us:8.1f} us/step  {us / s['n_soft']:6.3f} us/soft-body-step  "
+cpu = 1e6 * float(open(sys.argv[3]).read().split()[-1]) / s["steps"]
+print(f"{v:7s} steps {s['steps']:7d}  {us:8.1f} us/step (CPU {cpu:7.1f})  {us / s['n_soft']:6.3f} us/soft-body-step  "
       f"contacts {1e6 * s['seconds_contacts'] / s['steps']:7.1f} us/step  soft forces {1e6 * s['seconds_soft_forces'] / s['steps']:7.1f} us/step  "
       f"phi {s['phi']:.4f}  z {s['z']:.3f}  dt {s['time_step']:.3e}  load {open('/proc/loadavg').read().split()[0]}")
 PY
