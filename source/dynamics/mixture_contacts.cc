@@ -223,6 +223,142 @@ namespace softpack
       }
   }
 
+  void MixtureSolver::faces_against_faces(const std::size_t A, const std::size_t B, const double factor,
+                                          ContactChunk &c, const double ox, const double oy) const
+  {
+    // In a periodic cell A is moved by (ox, oy), an image shift, to its image beside B.
+    // The Gauss points of soft body A's faces inside soft body B, against B's curved faces: the
+    // closest point x* of B's boundary to the point p, the normal n = (x* − p)/|x* − p| (B's face
+    // normal there), the overlap |x* − p|; the force on p to A's face nodes by N_a(ξ_q), its
+    // reaction at x* to B's face nodes by L_b(ξ*) (doc/theory.md, "Soft against soft along the
+    // faces"); a tangential spring per (A, face, point, B).
+    const auto        &tpl   = soft.shape();
+    const auto        &faces = tpl.contact_faces;
+    const FaceCurve   &curve = *face_curve;
+    const unsigned int m     = faces.nodes_per_face;
+    const std::size_t  ia = body_of_soft[A], ib = body_of_soft[B];
+    const std::size_t  oa = soft.first_node(A), ob = soft.first_node(B);
+    const int          lo = std::min<int>(ia, ib), hi = std::max<int>(ia, ib);
+    const double       sign = (int(ia) == hi) ? 1 : -1; // the force on A's point is by B on A
+    const double reach_b = bound_r[ib] + 1e-3 * bound_r[ib], reach_a = bound_r[ia] + 1e-3 * bound_r[ia];
+    // A face's curve lies within its bulge β of its chord (FaceCurve::bulge), so its distance
+    // from a point is at least the chord's less β: the faces of B that can reach into A's
+    // bounding circle (their chords kept), and per point only those that can be the closest are
+    // projected on.
+    struct Chord
+    {
+      unsigned int f;
+      double       x0, y0, ex, ey, inv_e2, bulge;
+      double       distance2(const double px, const double py) const // to the chord segment
+      {
+        const double t = std::clamp(((px - x0) * ex + (py - y0) * ey) * inv_e2, 0.0, 1.0);
+        const double dx = px - x0 - t * ex, dy = py - y0 - t * ey;
+        return dx * dx + dy * dy;
+      }
+    };
+    auto chord_of = [&](const double *x, const double *y, const unsigned int f) {
+      const unsigned int *nodes = &faces.nodes[f * m];
+      const double        ex = x[nodes[1]] - x[nodes[0]], ey = y[nodes[1]] - y[nodes[0]];
+      return Chord{f, x[nodes[0]], y[nodes[0]], ex, ey, 1 / (ex * ex + ey * ey), curve.bulge(x, y, nodes)};
+    };
+    auto reaches = [](const Chord &ch, const double cx, const double cy, const double r) {
+      return ch.distance2(cx, cy) < (r + ch.bulge) * (r + ch.bulge);
+    };
+    const double *xa = soft.x.data() + oa, *ya = soft.y.data() + oa;
+    const double *xb = soft.x.data() + ob, *yb = soft.y.data() + ob;
+    thread_local std::vector<Chord>  near;
+    thread_local std::vector<double> chord_d2;
+    near.clear();
+    for (unsigned int f = 0; f < faces.n_faces; ++f)
+      if (const Chord ch = chord_of(xb, yb, f); reaches(ch, bound_x[ia] + ox, bound_y[ia] + oy, reach_a))
+        near.push_back(ch);
+    if (near.empty())
+      return;
+    chord_d2.resize(near.size());
+    const double k_r = factor * s.line_stiffness * soft.radius[A];
+    double       L[5], dL[5], d2L[5];
+    for (unsigned int f = 0; f < faces.n_faces; ++f)
+      {
+        const unsigned int *nodes = &faces.nodes[f * m];
+        if (!reaches(chord_of(xa, ya, f), bound_x[ib] - ox, bound_y[ib] - oy, reach_b))
+          continue;
+        for (unsigned int q = 0; q < faces.n_points; ++q)
+          {
+            const std::size_t fq = f * faces.n_points + q;
+            const double     *N  = &faces.value[fq * m];
+            double            px = ox, py = oy;
+            for (unsigned int a = 0; a < m; ++a)
+              px += N[a] * xa[nodes[a]], py += N[a] * ya[nodes[a]];
+            if ((px - bound_x[ib]) * (px - bound_x[ib]) + (py - bound_y[ib]) * (py - bound_y[ib]) >= reach_b * reach_b)
+              continue;
+            // The closest point of B's boundary: first on the face with the nearest chord, then on
+            // those whose chord distance less β is below the best distance so far (a tie, at a
+            // shared vertex, goes to the face projected first).
+            std::size_t first = 0;
+            for (std::size_t j = 0; j < near.size(); ++j)
+              {
+                chord_d2[j] = near[j].distance2(px, py);
+                if (chord_d2[j] < chord_d2[first])
+                  first = j;
+              }
+            FaceCurve::Closest best   = curve.closest(xb, yb, &faces.nodes[near[first].f * m], px, py);
+            unsigned int       best_f = near[first].f;
+            double             best_d = std::sqrt(best.distance2);
+            for (std::size_t j = 0; j < near.size(); ++j)
+              {
+                const double reach = near[j].bulge + best_d; // the face is no nearer beyond it
+                if (j == first || chord_d2[j] >= reach * reach)
+                  continue;
+                const auto cl = curve.closest(xb, yb, &faces.nodes[near[j].f * m], px, py);
+                if (cl.distance2 < best.distance2)
+                  best = cl, best_f = near[j].f, best_d = std::sqrt(cl.distance2);
+              }
+            // Inside B where p lies behind B's outward normal at x*: the tangent dx/dξ turned
+            // clockwise, times the face's direction.
+            const double orient = curve.orientation(best_f);
+            if (((px - best.x) * best.ty - (py - best.y) * best.tx) * orient >= 0)
+              continue;
+            if (best.xi == 0 || best.xi == 1) // at a vertex: behind the neighbour face's normal too
+              {
+                const auto [g, e] = curve.neighbour(best_f, best.xi == 1);
+                const auto t      = curve.end_tangent(xb, yb, &faces.nodes[g * m], e);
+                if (((px - best.x) * t[1] - (py - best.y) * t[0]) * curve.orientation(g) >= 0)
+                  continue;
+              }
+            const double overlap = std::sqrt(best.distance2);
+            if (overlap <= 0 || overlap > 0.5 * bound_r[ib])
+              continue;
+            const double nx = (best.x - px) / overlap, ny = (best.y - py) / overlap, tx = -ny, ty = nx;
+            curve.shape(best.xi, L, dL, d2L);
+            const unsigned int *nodes_b = &faces.nodes[best_f * m];
+            double vx = 0, vy = 0, mass_a = 0, mass_b = 0;
+            for (unsigned int a = 0; a < m; ++a)
+              {
+                const std::size_t ka = oa + nodes[a], kb = ob + nodes_b[a];
+                vx += N[a] * soft.vx[ka] - L[a] * soft.vx[kb], vy += N[a] * soft.vy[ka] - L[a] * soft.vy[kb];
+                mass_a += N[a] * soft.mass[ka] / tpl.boundary_node_length[nodes[a]];
+                mass_b += L[a] * soft.mass[kb] / tpl.boundary_node_length[nodes_b[a]];
+              }
+            // The two points' masses: their shares of the boundary mass over the point's
+            // length w_q R_A (on B, w_q R_A / R_B of its reference length).
+            const double m_a = std::max(0.0, faces.weight[fq] * mass_a);
+            const double m_b = std::max(0.0, faces.weight[fq] * soft.radius[A] / soft.radius[B] * mass_b);
+            const double m_eff = m_a + m_b > 0 ? m_a * m_b / (m_a + m_b) : 0;
+            const auto   fc = spring_contact(c, spring_key::point((A * faces.n_faces + f) * faces.n_points + q, int(ib)),
+                                           law_with_stiffness(k_r * faces.weight[fq]), overlap, vx * nx + vy * ny,
+                                           vx * tx + vy * ty, m_eff);
+            const double fx = fc.normal * nx + fc.tangential * tx, fy = fc.normal * ny + fc.tangential * ty;
+            for (unsigned int a = 0; a < m; ++a)
+              c.node_forces.push_back({std::uint32_t(oa + nodes[a]), N[a] * fx, N[a] * fy});
+            for (unsigned int a = 0; a < m; ++a)
+              c.node_forces.push_back({std::uint32_t(ob + nodes_b[a]), -(L[a] * fx), -(L[a] * fy)});
+            c.records.push_back(
+              {lo, hi, 0.5 * (px + best.x), 0.5 * (py + best.y), sign * fx, sign * fy, fc.normal, overlap});
+            c.touched = true;
+          }
+      }
+  }
+
   void MixtureSolver::ContactChunk::clear()
   {
     node_forces.clear();
@@ -282,8 +418,10 @@ namespace softpack
               {
                 if (si >= 0 && sj >= 0)
                   {
-                    nodes_against_segments(si, sj, 0.5, c, -tx, -ty);
-                    nodes_against_segments(sj, si, 0.5, c, tx, ty);
+                    if (s.face_contacts)
+                      faces_against_faces(si, sj, 0.5, c, -tx, -ty), faces_against_faces(sj, si, 0.5, c, tx, ty);
+                    else
+                      nodes_against_segments(si, sj, 0.5, c, -tx, -ty), nodes_against_segments(sj, si, 0.5, c, tx, ty);
                   }
                 else if (si >= 0)
                   s.face_contacts ? faces_against_disc(si, j, c, tx, ty) : node_against_disc(si, j, c, tx, ty);
