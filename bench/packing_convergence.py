@@ -38,8 +38,12 @@ args = ap.parse_args()
 # last. q2_r0_b2_faces is the default body with Soft bodies/Contact integration = faces (issue 13
 # item 2: the node law's soft-disc force is 23 % weak); it is not a finer resolution, so it is
 # listed before the finer ones and compared against the finest like the others.
-resolutions = {"q2_r1_b0": (2, 1, 0), "q2_r0_b2": (2, 0, 2), "q2_r0_b2_faces": (2, 0, 2, "faces"),
-               "q2_r1_b1": (2, 1, 1), "q2_r1_b2": (2, 1, 2)}
+# q2_r0_b2_faces_sd: the same with the build before soft-soft contacts went along the faces too
+# (soft-wall and soft-disc along the faces, soft-soft node against segment; 2026-12-21, frozen
+# binary of 1a12428): its rows are reported, never rerun (today's build would give faces).
+resolutions = {"q2_r1_b0": (2, 1, 0), "q2_r0_b2": (2, 0, 2), "q2_r0_b2_faces_sd": (2, 0, 2, "faces"),
+               "q2_r0_b2_faces": (2, 0, 2, "faces"), "q2_r1_b1": (2, 1, 1), "q2_r1_b2": (2, 1, 2)}
+report_only = {"q2_r0_b2_faces_sd"}
 n = 1000
 scenes = [(args.kappa, float(m)) for m in args.mus.split(",")]
 work = os.path.join(root, "bench", "results", "tmp", "packing_convergence")
@@ -82,7 +86,7 @@ def run(job):
 
 
 jobs = [(r, k, m, s) for s in range(1, args.seeds + 1) for r in resolutions for (k, m) in scenes
-        if (args.only is None or r in args.only.split(",")) and not args.report]
+        if (args.only is None or r in args.only.split(",")) and r not in report_only and not args.report]
 with ThreadPoolExecutor(args.runs) as ex:
     for (r, k, m, s), sec in ex.map(run, jobs):
         print(f"{r} kappa {k} mu {m} seed {s}: {sec:.0f} s", flush=True)
@@ -114,7 +118,7 @@ for (k, m) in scenes:
     here = [r for r in present if group[r]]
     if not here:
         continue
-    finest = [r for r in here if not r.endswith("_faces")][-1:] or here[-1:]
+    finest = [r for r in here if "_faces" not in r][-1:] or here[-1:]
     finest = finest[0]
     lines += [f"mu = {m}:", "",
               "| measure | " + " | ".join(f"{r} ({int(group[r][0]['nodes'])} nodes, {len(group[r])})" for r in here)
