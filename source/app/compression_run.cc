@@ -6,13 +6,16 @@
 #include <softpack/app/compression_run.h>
 #include <softpack/app/jamming_eta.h>
 #include <softpack/app/loading_protocol.h>
+#include <softpack/base/input_error.h>
 #include <softpack/base/parameters.h>
 #include <softpack/dynamics/fire_relaxation.h>
 #include <softpack/dynamics/packing_solver.h>
 #include <softpack/io/json_writer.h>
+#include <softpack/scene/disc_system.h>
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <tuple>
 
@@ -143,5 +146,22 @@ namespace softpack
   int run_compression(const Parameters &p, const std::string &prm_text, const std::string &prm_file)
   {
     return run_loading(p, prm_text, prm_file);
+  }
+
+  void check_periodic_cell_size(const DiscSystem &discs, const Parameters &p, const std::string &bodies)
+  {
+    const double d_max = 2 * *std::max_element(discs.radius.begin(), discs.radius.end());
+    const double skin  = p.time_integration.neighbour_skin * p.particles.mean_diameter;
+    const double side  = std::sqrt(discs.total_area());
+    const double need  = 2 * (d_max + skin);
+    if (side < need)
+      {
+        std::ostringstream s;
+        s << "the entry 'Particles/Number of particles' = " << discs.size()
+          << " is too few for 'Domain/Boundary' = periodic: the cell these " << bodies << " fill at phi = 1 is "
+          << side << " m wide, less than two largest diameters plus two skins (" << need
+          << " m); allowed: about " << std::ceil(discs.size() * need * need / (side * side)) << " particles or more";
+        throw InputError(s.str());
+      }
   }
 } // namespace softpack

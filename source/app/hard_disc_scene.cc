@@ -59,7 +59,7 @@ namespace softpack
             // A random gas starts in the square it was placed in, periodic already; a saved state
             // in its own cell.
             cell = saved.cell ? *saved.cell : PeriodicCell::rectangle(domain);
-            check_cell_size(p);
+            check_periodic_cell_size(discs, p, "discs");
             dem->set_periodic_cell(cell);
           }
       }
@@ -87,26 +87,6 @@ namespace softpack
       void add_details(JsonObject &) const override {}
 
     private:
-      // The smallest cell a compression can reach (the discs' area at φ = 1) must stay wider than
-      // twice the neighbour list's largest pair distance, or the minimum image is ambiguous.
-      void check_cell_size(const Parameters &p) const
-      {
-        const double d_max = 2 * *std::max_element(discs.radius.begin(), discs.radius.end());
-        const double skin  = p.time_integration.neighbour_skin * p.particles.mean_diameter;
-        const double side  = std::sqrt(discs.total_area());
-        const double need  = 2 * (d_max + skin);
-        if (side < need)
-          {
-            std::ostringstream s;
-            s << "the entry 'Particles/Number of particles' = " << discs.size()
-              << " is too few for 'Domain/Boundary' = periodic: the cell these discs fill at phi = 1 is " << side
-              << " m wide, less than two largest diameters plus two skins (" << need
-              << " m); allowed: about " << std::ceil(discs.size() * need * need / (side * side))
-              << " particles or more";
-            throw InputError(s.str());
-          }
-      }
-
       DiscSystem                 discs;
       Domain                     domain;
       PeriodicCell               cell;

@@ -93,7 +93,7 @@ namespace softpack
           {
             // The gas was placed in this square as a periodic one.
             cell = PeriodicCell::rectangle(domain);
-            check_cell_size(p);
+            check_periodic_cell_size(discs, p, "bodies");
             mixture->set_periodic_cell(cell);
           }
       }
@@ -124,26 +124,6 @@ namespace softpack
       }
 
     private:
-      // The smallest cell a compression can reach (the bodies' area at φ = 1) must stay wider
-      // than twice the broad phase's largest pair distance, or the minimum image is ambiguous.
-      void check_cell_size(const Parameters &p) const
-      {
-        const double d_max = 2 * *std::max_element(discs.radius.begin(), discs.radius.end());
-        const double skin  = p.time_integration.neighbour_skin * p.particles.mean_diameter;
-        const double side  = std::sqrt(discs.total_area());
-        const double need  = 2 * (d_max + skin);
-        if (side < need)
-          {
-            std::ostringstream s;
-            s << "the entry 'Particles/Number of particles' = " << discs.size()
-              << " is too few for 'Domain/Boundary' = periodic: the cell these bodies fill at phi = 1 is " << side
-              << " m wide, less than two largest diameters plus two skins (" << need
-              << " m); allowed: about " << std::ceil(discs.size() * need * need / (side * side))
-              << " particles or more";
-            throw InputError(s.str());
-          }
-      }
-
       DiscSystem                     discs;
       Domain                         domain;
       PeriodicCell                   cell;

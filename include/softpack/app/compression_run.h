@@ -6,6 +6,7 @@
 namespace softpack
 {
   struct Parameters;
+  struct DiscSystem;
   class PackingSolver;
   class JsonObject;
 
@@ -40,6 +41,14 @@ namespace softpack
   std::unique_ptr<CompressionScene> make_hard_disc_scene(const Parameters &p);
   /** Hard discs and soft FE bodies (Soft fraction > 0) from a random gas. */
   std::unique_ptr<CompressionScene> make_mixture_scene(const Parameters &p);
+
+  /**
+   * Throws InputError if the periodic cell these bodies fill at φ = 1 (the smallest a compression
+   * can reach) is narrower than twice the neighbour search's largest pair distance (two largest
+   * diameters plus two skins), where the minimum image is ambiguous. @p bodies names them in the
+   * message ("discs", "bodies"). Both scenes check it before a periodic run.
+   */
+  void check_periodic_cell_size(const DiscSystem &discs, const Parameters &p, const std::string &bodies);
 
   class LoadingProtocol;
 
