@@ -54,7 +54,6 @@ namespace softpack
       if (!r.resumed_from())
         s.loose = stress_control && p.compression.loose_strain_rate > 0;
 
-      const double      dt     = r.time_step();
       const double      sigma0 = p.compression.confining_pressure;
       const StressServo servo  = r.servo(sigma0, p.compression.max_strain_rate);
       // While the packing is loose (few bodies bear load), the same servo at the loose strain rate;
@@ -83,6 +82,7 @@ namespace softpack
                 s.max_rate = std::max({s.max_rate, std::abs(rate_x), std::abs(rate_y)});
             }
           r.step(rate_x, rate_y);
+          r.check_soft_step();
           if (s.relaxing)
             fire.steer(solver);
           if (!r.at_check())
@@ -96,7 +96,7 @@ namespace softpack
               const char  *stage    = !stress_control ? "fixed walls" : s.loose ? "loose" : s.relaxing ? "FIRE" : "loaded";
               const double steps_per_second = r.steps_per_second();
               r.print_progress(stage, eta.seconds({stress_control, s.loose, pressure, r.metrics().phi,
-                                                   loose_servo.max_strain_rate, servo.max_strain_rate, dt,
+                                                   loose_servo.max_strain_rate, servo.max_strain_rate, r.time_step(),
                                                    steps_per_second, last_step - s.step, r.elapsed_seconds(),
                                                    jam.kinetic_energy_per_particle, jam.kinetic_energy_threshold}));
             }

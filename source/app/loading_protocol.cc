@@ -250,6 +250,25 @@ namespace softpack
     ++r.step;
   }
 
+  void LoadingRun::check_soft_step()
+  {
+    const unsigned long every = impl->p.soft_bodies.step_check_interval;
+    if (every == 0 || !impl->soft || impl->run.step % every != 0)
+      return;
+    // The start's step bounds the undeformed bodies; a body squeezed at its contacts stiffens
+    // (doc/theory.md, "The soft step in the deformed state"). Lowered, never raised: the
+    // run's steps stay a function of its state alone, so a resumed run takes the same ones.
+    const SoftStepLimit limit = solver().soft_step_limit();
+    if (!(limit.step < impl->dt))
+      return;
+    if (!impl->p.output.testing)
+      std::cout << "step " << impl->run.step << ": soft step lowered from " << impl->dt << " s to " << limit.step
+                << " s (body " << limit.body << " deformed: omega_max " << limit.omega << " 1/s)\n";
+    solver().lower_time_step(limit.step);
+    impl->dt = limit.step;
+    ++impl->run.step_lowerings;
+  }
+
   unsigned long LoadingRun::skip_contact_free_stage(const StressServo &servo, const bool loaded)
   {
     // Not on a resume: the uninterrupted run skipped at its start only, and a resumed run must
@@ -455,6 +474,8 @@ namespace softpack
     summary.add("contact_free_steps_skipped", m.run.skipped_steps);
     protocol.add_summary(summary, *this);
     summary.add("time_step", m.dt);
+    if (m.soft)
+      summary.add("time_step_lowerings", m.run.step_lowerings);
     summary.add("critical_time_step", m.scene->critical_time_step);
     m.scene->add_details(summary);
     summary.add("n_threads", parallel::n_threads());

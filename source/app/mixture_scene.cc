@@ -85,6 +85,14 @@ namespace softpack
         set.internal_damping /= std::sqrt(mass_scaling);
         dt_soft            = dt_soft_natural * std::sqrt(mass_scaling);
         set.time_step      = std::min(hard_estimate.step, dt_soft);
+        // What the run's check of the deformed bodies needs (soft_step_limit()), masses scaled.
+        // Its factor: the start's Safety factor covers a deformation not yet known; a measured
+        // ω_max needs room only for the contact damping (ζ = 0.22 at e = 0.5 moves the limit to
+        // 0.81 · 2/ω), its drift between two checks (≤ 3 % per 1000 steps in the μ = 10 packing)
+        // and the short power iteration (~1 %): 0.7, or the user's factor if that is larger.
+        set.soft_safety_factor  = p.soft_bodies.step_check_interval > 0 ? std::max(0.7, p.soft_bodies.safety_factor) : 0;
+        set.soft_penalty_omega2 = set.face_contacts ? 0 : omega2_node / mass_scaling;
+        set.soft_wall_stiffness = set.face_contacts ? set.line_stiffness : 0;
         critical_time_step = std::min(hard_estimate.critical, 2 / omega_soft * std::sqrt(mass_scaling));
         sigma0             = p.compression.confining_pressure;
 

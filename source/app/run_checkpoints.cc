@@ -175,6 +175,7 @@ namespace softpack
     s.loose       = c.has("run/loose") && c.get_integer("run/loose") != 0;
     s.loose_steps = c.has("run/loose_steps") ? c.get_integer("run/loose_steps") : 0;
     s.relaxing    = c.has("run/relaxing") && c.get_integer("run/relaxing") != 0;
+    s.step_lowerings = c.has("run/step_lowerings") ? c.get_integer("run/step_lowerings") : 0;
     return s;
   }
 
@@ -202,6 +203,7 @@ namespace softpack
     c.put_integer("run/loose", s.loose ? 1 : 0);
     c.put_integer("run/loose_steps", s.loose_steps);
     c.put_integer("run/relaxing", s.relaxing ? 1 : 0);
+    c.put_integer("run/step_lowerings", s.step_lowerings);
     c.put_text("parameters", prm_text);
     write_checkpoint(c, file);
     last_written      = std::chrono::steady_clock::now();

@@ -189,6 +189,13 @@ namespace softpack
                       "Soft-body time step over 2/ω_max (stable below 1; larger values are accepted to "
                       "show what happens) (ω_max by power iteration on the template, "
                       "wall penalty included), in (0, 10].");
+    prm.declare_entry("Step check interval", "1000", Integer(0),
+                      "In packings: steps between two checks of the soft step in the bodies' deformed state "
+                      "(ω_max of every body by 40 power iterations at its current shape, penalty included, "
+                      "about 80 evaluations of the internal forces); where Safety factor × 2/ω_max is below "
+                      "the step, the step is lowered to it for the rest of the run (never raised) and the run "
+                      "says so. A body squeezed at its contacts stiffens: its ω_max can double the undeformed "
+                      "one the step was set from (doc/theory.md). 0: no check (the step of the start throughout).");
     prm.declare_entry("Integration", "selective reduced", Selection("selective reduced|full"),
                       "selective reduced: the volumetric energy λ/2 (ln J)² with the reduced Gauss rule "
                       "(no locking at ν → 0.5); full: everything with the full rule (locks, kept to show it).");
@@ -234,6 +241,7 @@ namespace softpack
     degree        = prm.get_integer("Element degree");
     boundary_refinements = prm.get_integer("Boundary refinements");
     safety_factor = prm.get_double("Safety factor");
+    step_check_interval = prm.get_integer("Step check interval");
     selective_integration = prm.get("Integration") == "selective reduced";
     solver                = prm.get("Solver");
     internal_damping_ratio = prm.get_double("Internal damping ratio");

@@ -263,6 +263,28 @@ namespace softpack
     update_soft_bodies(); // mean velocities after the kick
     timers[3] += seconds_since(t2);
   }
+  SoftStepLimit MixtureSolver::soft_step_limit() const
+  {
+    SoftStepLimit limit{std::numeric_limits<double>::infinity(), 0, 0};
+    if (!(s.soft_safety_factor > 0) || soft.n_bodies() == 0)
+      return limit;
+    // 40 iterations from a fixed start: ω_max to ~1 % here (the deformed body of the issue-13
+    // note: 2.01× the undeformed one after 40 and after 2000); the safety factor covers the rest.
+    const std::vector<double> omega = soft.max_frequencies(s.soft_wall_stiffness, 40);
+    const std::size_t         b     = std::max_element(omega.begin(), omega.end()) - omega.begin();
+    limit.omega = std::sqrt(omega[b] * omega[b] + s.soft_penalty_omega2);
+    limit.step  = s.soft_safety_factor * 2 / limit.omega;
+    limit.body  = body_of_soft[b];
+    return limit;
+  }
+
+  void MixtureSolver::lower_time_step(const double dt)
+  {
+    if (!(dt > 0 && dt < s.time_step))
+      throw std::logic_error("lower_time_step: the step may only be lowered");
+    s.time_step = dt;
+  }
+
   void MixtureSolver::scale_gas(const double scale)
   {
     // Hard discs and walls scaled; each soft body moved rigidly with its centroid (not strained).
@@ -608,9 +630,12 @@ namespace softpack
 
   void MixtureSolver::load(const StateArchive &c)
   {
-    if (c.get_real("mixture/time_step") != s.time_step)
+    // The run may have lowered its step for deformed soft bodies (soft_step_limit()), never raised it.
+    if (const double saved = c.get_real("mixture/time_step"); saved > s.time_step || !(saved > 0))
       throw InputError("the checkpoint's time step differs from this run's: it was written by another "
                        "version of softpack");
+    else
+      s.time_step = saved;
     {
       // The springs' keys name nodes or face points: a checkpoint of the other contact integration
       // (or another number of points) cannot be continued.

@@ -500,59 +500,87 @@ namespace softpack
   {
     SoftBodies probe(tpl, law, density, selective);
     probe.add_body(0, 0, r);
-    const std::size_t   n = probe.n_nodes();
-    const auto          x0 = probe.x, y0 = probe.y;
-    std::vector<double> ux(n), uy(n), fpx, fpy, fmx, fmy, wx, wy;
-    std::mt19937        rng(1);
-    std::uniform_real_distribution<double> u(-1, 1);
-    for (std::size_t k = 0; k < n; ++k)
-      ux[k] = u(rng), uy[k] = u(rng);
-    const double h      = 1e-9 * r;
-    double       lambda = 0;
-    std::size_t  unused;
-    for (int it = 0; it < 200; ++it)
+    return probe.max_frequencies(k_wall, 200)[0];
+  }
+
+  std::vector<double> SoftBodies::max_frequencies(const double k_wall, const unsigned int iterations) const
+  {
+    // All bodies at once, each with its own vector: one batched internal_forces() call per
+    // difference serves every body (the bodies do not interact in it).
+    SoftBodies         probe(*this);
+    const std::size_t  n = n_nodes(), nb = tpl.n_nodes(), n_bodies_here = n_bodies();
+    const auto        &x0 = x, &y0 = y;
+    std::vector<double> ux(n), uy(n), fpx, fpy, fmx, fmy, wx, wy, lambda(n_bodies_here, 0.0);
+    // Every body the same start: its ω_max does not depend on the bodies before it.
+    for (std::size_t b = 0; b < n_bodies_here; ++b)
       {
-        double norm = 0;
-        for (std::size_t k = 0; k < n; ++k)
-          norm += ux[k] * ux[k] + uy[k] * uy[k];
-        norm = std::sqrt(norm);
-        for (std::size_t k = 0; k < n; ++k)
+        std::mt19937                           rng(1);
+        std::uniform_real_distribution<double> u(-1, 1);
+        for (std::size_t k = b * nb; k < (b + 1) * nb; ++k)
+          ux[k] = u(rng), uy[k] = u(rng);
+      }
+    const auto        &faces = tpl.boundary_faces;
+    const unsigned int m     = faces.nodes_per_face;
+    std::size_t        unused;
+    for (unsigned int it = 0; it < iterations; ++it)
+      {
+        for (std::size_t b = 0; b < n_bodies_here; ++b)
           {
-            ux[k] /= norm, uy[k] /= norm;
-            probe.x[k] = x0[k] + h * ux[k], probe.y[k] = y0[k] + h * uy[k];
+            const std::size_t o = b * nb;
+            const double      h = 1e-9 * radius[b];
+            double            norm = 0;
+            for (std::size_t k = o; k < o + nb; ++k)
+              norm += ux[k] * ux[k] + uy[k] * uy[k];
+            norm = std::sqrt(norm);
+            for (std::size_t k = o; k < o + nb; ++k)
+              {
+                ux[k] /= norm, uy[k] /= norm;
+                probe.x[k] = x0[k] + h * ux[k], probe.y[k] = y0[k] + h * uy[k];
+              }
           }
         probe.internal_forces(fpx, fpy, unused);
-        for (std::size_t k = 0; k < n; ++k)
-          probe.x[k] = x0[k] - h * ux[k], probe.y[k] = y0[k] - h * uy[k];
+        for (std::size_t b = 0; b < n_bodies_here; ++b)
+          {
+            const double h = 1e-9 * radius[b];
+            for (std::size_t k = b * nb; k < (b + 1) * nb; ++k)
+              probe.x[k] = x0[k] - h * ux[k], probe.y[k] = y0[k] - h * uy[k];
+          }
         probe.internal_forces(fmx, fmy, unused);
         // The wall penalty on the whole boundary in both directions, K_w u = k_wall ∫ N_a u(s) ds
-        // (e⊗e ≤ I): it bounds the penalty of any set of wall contacts from above.
+        // (e⊗e ≤ I, reference lengths as add_wall_penalty()): it bounds the penalty of any set of
+        // wall contacts from above.
         wx.assign(n, 0.0), wy.assign(n, 0.0);
-        const auto        &faces = tpl.boundary_faces;
-        const unsigned int m     = faces.nodes_per_face;
-        for (unsigned int f = 0; k_wall > 0 && f < faces.n_faces; ++f)
-          for (unsigned int q = 0; q < faces.n_points; ++q)
-            {
-              const std::size_t fq = f * faces.n_points + q;
-              const double     *N  = &faces.value[fq * m];
-              double            sx = 0, sy = 0;
-              for (unsigned int a = 0; a < m; ++a)
-                sx += N[a] * ux[faces.nodes[f * m + a]], sy += N[a] * uy[faces.nodes[f * m + a]];
-              const double k_ds = k_wall * faces.weight[fq] * r;
-              for (unsigned int a = 0; a < m; ++a)
-                wx[faces.nodes[f * m + a]] += k_ds * N[a] * sx, wy[faces.nodes[f * m + a]] += k_ds * N[a] * sy;
-            }
+        for (std::size_t b = 0; k_wall > 0 && b < n_bodies_here; ++b)
+          for (unsigned int f = 0; f < faces.n_faces; ++f)
+            for (unsigned int q = 0; q < faces.n_points; ++q)
+              {
+                const std::size_t  fq = f * faces.n_points + q, o = b * nb;
+                const double      *N  = &faces.value[fq * m];
+                const unsigned int *nodes = &faces.nodes[f * m];
+                double             sx = 0, sy = 0;
+                for (unsigned int a = 0; a < m; ++a)
+                  sx += N[a] * ux[o + nodes[a]], sy += N[a] * uy[o + nodes[a]];
+                const double k_ds = k_wall * faces.weight[fq] * radius[b];
+                for (unsigned int a = 0; a < m; ++a)
+                  wx[o + nodes[a]] += k_ds * N[a] * sx, wy[o + nodes[a]] += k_ds * N[a] * sy;
+              }
         // u ← M⁻¹ (K + K_w) u with K u = −(f(+h) − f(−h))/(2h); for unit u, |M⁻¹ K u| tends to the
         // largest eigenvalue ω²_max (M⁻¹K is similar to the symmetric M^-½ K M^-½).
-        double growth = 0;
-        for (std::size_t k = 0; k < n; ++k)
+        for (std::size_t b = 0; b < n_bodies_here; ++b)
           {
-            ux[k] = (-(fpx[k] - fmx[k]) / (2 * h) + wx[k]) / probe.mass[k];
-            uy[k] = (-(fpy[k] - fmy[k]) / (2 * h) + wy[k]) / probe.mass[k];
-            growth += ux[k] * ux[k] + uy[k] * uy[k];
+            const double h      = 1e-9 * radius[b];
+            double       growth = 0;
+            for (std::size_t k = b * nb; k < (b + 1) * nb; ++k)
+              {
+                ux[k] = (-(fpx[k] - fmx[k]) / (2 * h) + wx[k]) / probe.mass[k];
+                uy[k] = (-(fpy[k] - fmy[k]) / (2 * h) + wy[k]) / probe.mass[k];
+                growth += ux[k] * ux[k] + uy[k] * uy[k];
+              }
+            lambda[b] = std::sqrt(growth);
           }
-        lambda = std::sqrt(growth);
       }
-    return std::sqrt(lambda);
+    for (double &l : lambda)
+      l = std::sqrt(l);
+    return lambda;
   }
 } // namespace softpack

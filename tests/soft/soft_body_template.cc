@@ -228,6 +228,62 @@ namespace
       }
     return n_failed;
   }
+
+  /**
+   * SoftBodies::max_frequencies(), the run's check of the deformed bodies' step: all bodies at
+   * once give each the bits of max_frequency() of an undeformed body of its radius (with and
+   * without the wall penalty); a rigid motion leaves ω_max as it was (to the central differences'
+   * 1e-6); a body compressed isotropically is stiffer the more it is compressed (the volumetric
+   * tangent λ(1 − ln J)/J² grows as J falls, the elements shrink).
+   */
+  int check_deformed_frequencies()
+  {
+    int                    n_failed = 0;
+    const SoftBodyTemplate t(0, 2, 2);
+    const NeoHookean       law(5e6, 0.495);
+    const double           k_wall = 5e6 / 2e-3, radii[3] = {0.8e-3, 1e-3, 1.3e-3};
+    SoftBodies             bodies(t, law, 1000, true);
+    for (const double r : radii) // at the probe's place: the differences' round-off depends on it
+      bodies.add_body(0, 0, r);
+    bool same = true;
+    for (const double k : {0.0, k_wall})
+      {
+        const auto omega = bodies.max_frequencies(k, 200);
+        for (std::size_t b = 0; b < 3; ++b)
+          same = same && omega[b] == bodies.max_frequency(radii[b], k);
+      }
+    n_failed += check("max_frequencies: every body the bits of max_frequency (3 radii, with and without wall)", same);
+
+    // Body 1 rotated by 30 degrees and moved; body 2 compressed isotropically to J = 0.9, then 0.8.
+    // 2000 iterations: ω_max of the symmetric undeformed body converges slowly (0.4 % low after
+    // 40, 3e-5 apart from two start vectors after 200).
+    const double      w0 = bodies.max_frequencies(k_wall, 2000)[1], c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+    const std::size_t o1 = bodies.first_node(1), o2 = bodies.first_node(2), n = t.n_nodes();
+    for (std::size_t k = o1; k < o1 + n; ++k)
+      {
+        const double X = bodies.x[k], Y = bodies.y[k];
+        bodies.x[k] = c * X - s * Y + 0.01, bodies.y[k] = s * X + c * Y - 0.02;
+      }
+    const double w2_ref = bodies.max_frequencies(k_wall, 200)[2];
+    std::vector<double> x2(bodies.x.begin() + o2, bodies.x.begin() + o2 + n),
+      y2(bodies.y.begin() + o2, bodies.y.begin() + o2 + n);
+    double w2[2];
+    for (const int a : {0, 1})
+      {
+        const double stretch = std::sqrt(a == 0 ? 0.9 : 0.8), cx = 0, cy = 0;
+        for (std::size_t k = 0; k < n; ++k)
+          bodies.x[o2 + k] = cx + stretch * (x2[k] - cx), bodies.y[o2 + k] = cy + stretch * (y2[k] - cy);
+        w2[a] = bodies.max_frequencies(k_wall, 200)[2];
+      }
+    const double w1 = bodies.max_frequencies(k_wall, 2000)[1];
+    char line[200];
+    std::snprintf(line, sizeof line, "compressed isotropically to J = 0.9, 0.8: omega_max/undeformed %.3f, %.3f",
+                  w2[0] / w2_ref, w2[1] / w2_ref);
+    std::printf("%s\n", line);
+    n_failed += check("  rigid motion keeps omega_max (1e-6), compression raises it (J = 1 < 0.9 < 0.8)",
+                      std::abs(w1 / w0 - 1) < 1e-6 && w2_ref < w2[0] && w2[0] < w2[1]);
+    return n_failed;
+  }
 } // namespace
 
 int main()
@@ -268,5 +324,6 @@ int main()
     }
   n_failed += check_kernel();
   n_failed += check_boundary_refined();
+  n_failed += check_deformed_frequencies();
   return n_failed ? 1 : 0;
 }

@@ -109,6 +109,13 @@ namespace softpack
     /** One solver step at the strain rates (compression positive): step, time and rates advance. */
     void step(double strain_rate_x, double strain_rate_y);
     /**
+     * At every Soft bodies/Step check interval-th step: the soft step of the bodies as deformed
+     * now (PackingSolver::soft_step_limit()), and the run's step lowered to it where it is
+     * smaller (said on the terminal, counted in summary.json's time_step_lowerings). A protocol
+     * whose steps are counted in advance (the shear's strain per step) does not call it.
+     */
+    void check_soft_step();
+    /**
      * A gas at rest at the start (not on a resume, and only with Compression/Skip contact-free
      * stage): its compression under @p servo in one go to a few steps before the first contact
      * (gas_compression.h). @p loaded: its rate counts in the reported inertial number.

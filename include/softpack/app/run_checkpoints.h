@@ -22,6 +22,7 @@ namespace softpack
     bool                loose         = false; // in the loose stage (Compression/Loose strain rate)
     unsigned long       loose_steps   = 0;     // steps the loose stage took, once it is over
     bool                relaxing      = false; // FIRE on (Compression/Relaxation)
+    unsigned long       step_lowerings = 0;    // times the soft step was lowered for deformed bodies
   };
 
   /**

@@ -74,6 +74,7 @@ namespace softpack
     unsigned int degree      = 2; // of the FE_Q elements
     unsigned int boundary_refinements = 0; // further cuts of the boundary cells along the boundary
     double       safety_factor = 0.5; // Δt / (2/ω_max) for the soft bodies
+    unsigned int step_check_interval = 1000; // steps between checks of the deformed bodies' step limit (0: none)
     bool         selective_integration = true; // volumetric energy with the reduced rule
     std::string  solver = "explicit";          // explicit | implicit (quasi-static Newton)
     double       internal_damping_ratio = 0.5; // ζ of the lowest shear mode, damping of the deformation velocity (packings)

@@ -86,6 +86,15 @@ namespace softpack
        * faces (doc/theory.md, "Contacts along the faces").
        */
       bool       face_contacts = false;
+      /**
+       * The soft step in the deformed state (soft_step_limit()): Soft bodies/Safety factor, the
+       * penalty's ω² added to the bodies' own (the node law's nodal bound, 0 with faces) and the
+       * penalty stiffness on the whole boundary (with faces, as SoftBodies::max_frequency()).
+       * A safety factor of 0 turns the check off.
+       */
+      double     soft_safety_factor = 0;
+      double     soft_penalty_omega2 = 0;
+      double     soft_wall_stiffness = 0;
     };
 
     MixtureSolver(DiscSystem &discs, SoftBodies &soft, std::vector<int> soft_index, Domain &domain,
@@ -126,6 +135,8 @@ namespace softpack
     void step(double strain_rate_x, double strain_rate_y) override;
 
     double time_step() const override { return s.time_step; }
+    SoftStepLimit soft_step_limit() const override;
+    void lower_time_step(double dt) override;
     const std::array<double, 4> &wall_forces() const { return wall_force; }
     double wall_stress_xx() const override;
     double wall_stress_yy() const override;

@@ -4,6 +4,7 @@
 #include <softpack/dynamics/velocity_power.h>
 #include <softpack/scene/packing_state.h>
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -22,6 +23,14 @@ namespace softpack
     std::vector<double> sphericities; // 4πA/L² of each soft body
   };
 
+  /** @brief The explicit step the soft bodies allow in their current (deformed) state. */
+  struct SoftStepLimit
+  {
+    double      step  = 0; // ∞ where no soft body limits it
+    std::size_t body  = 0; // the body (index among all bodies) that sets it
+    double      omega = 0; // that body's ω_max now [1/s], penalty included
+  };
+
   /**
    * @brief What the compression protocol (app/compression_run.h) asks of a solver: a step under
    * an affine strain rate, the wall stresses and the affine stiffness for the servo, the kinetic
@@ -37,6 +46,14 @@ namespace softpack
     /** One step; the scene is strained affinely about the domain centre (compression positive). */
     virtual void   step(double strain_rate_x, double strain_rate_y) = 0;
     virtual double time_step() const = 0;
+    /**
+     * The step the soft bodies allow as deformed now (their ω_max by a short power iteration):
+     * the step set at the start is a bound of the undeformed bodies, and a body squeezed at its
+     * contacts stiffens. No soft bodies: an infinite step.
+     */
+    virtual SoftStepLimit soft_step_limit() const { return {std::numeric_limits<double>::infinity(), 0, 0}; }
+    /** Takes @p dt (smaller than time_step()) from the next step on. */
+    virtual void lower_time_step(double /*dt*/) {}
 
     /**
      * σ_xx, σ_yy from the walls: mean wall force per unit wall length; in a periodic cell, from

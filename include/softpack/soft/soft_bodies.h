@@ -111,6 +111,15 @@ namespace softpack
      */
     double max_frequency(double r, double k_wall = 0) const;
 
+    /**
+     * The same for every body in its current (deformed) state, with its current masses: ω_max of
+     * each body after @p iterations of the power iteration from a fixed start. A body squeezed
+     * at its contacts stiffens (the neo-Hookean volumetric tangent grows as J falls) and its
+     * small elements shrink: ω_max can double the undeformed one (doc/theory.md, "The soft step
+     * in the deformed state"), which is what the run's step check watches.
+     */
+    std::vector<double> max_frequencies(double k_wall, unsigned int iterations) const;
+
     std::vector<double> x, y, vx, vy; // node positions and velocities
     std::vector<double> mass;         // lumped nodal masses
     std::vector<double> radius;       // reference radius of each body
