@@ -25,6 +25,7 @@
 #include <softpack/parallel/distributed_run.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -137,6 +138,7 @@ namespace softpack
     RunState                           run;
     double                             dt = 0, d_min = 0;
     bool                               soft = false;
+    double                             step_check_seconds = 0; // in check_soft_step(), by this process
     std::optional<CsvWriter>           series;
     ParaViewWriter                     paraview;
     std::optional<Progress>            progress; // from start() on
@@ -255,10 +257,12 @@ namespace softpack
     const unsigned long every = impl->p.soft_bodies.step_check_interval;
     if (every == 0 || !impl->soft || impl->run.step % every != 0)
       return;
+    const auto t0 = std::chrono::steady_clock::now();
     // The start's step bounds the undeformed bodies; a body squeezed at its contacts stiffens
     // (doc/theory.md, "The soft step in the deformed state"). Lowered, never raised: the
     // run's steps stay a function of its state alone, so a resumed run takes the same ones.
     const SoftStepLimit limit = solver().soft_step_limit();
+    impl->step_check_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!(limit.step < impl->dt))
       return;
     if (!impl->p.output.testing)
@@ -474,8 +478,11 @@ namespace softpack
     summary.add("contact_free_steps_skipped", m.run.skipped_steps);
     protocol.add_summary(summary, *this);
     summary.add("time_step", m.dt);
-    if (m.soft)
-      summary.add("time_step_lowerings", m.run.step_lowerings);
+    if (m.soft) // the check's wall time: by this process (a resumed run's earlier checks are not in it)
+      {
+        summary.add("time_step_lowerings", m.run.step_lowerings);
+        summary.add("seconds_soft_step_check", m.step_check_seconds);
+      }
     summary.add("critical_time_step", m.scene->critical_time_step);
     m.scene->add_details(summary);
     summary.add("n_threads", parallel::n_threads());
