@@ -57,13 +57,24 @@ namespace softpack
                 if (dx * dx + dy * dy < d * d)
                   candidates.push_back(j);
               }
-        std::sort(candidates.begin(), candidates.end());
-        for (const auto j : candidates)
-          {
-            first.push_back(i);
-            second.push_back(j);
-          }
+        append_pairs(i, candidates);
       }
+    finish_build(x, y, r);
+  }
+
+  void BodyPairList::append_pairs(const std::uint32_t i, std::vector<std::uint32_t> &partners)
+  {
+    std::sort(partners.begin(), partners.end());
+    for (const auto j : partners)
+      {
+        first.push_back(i);
+        second.push_back(j);
+      }
+  }
+
+  void BodyPairList::finish_build(const std::vector<double> &x, const std::vector<double> &y,
+                                  const std::vector<double> &r)
+  {
     x_ref = x, y_ref = y, r_ref = r;
     affine_strain = 0;
     ++builds;
@@ -130,16 +141,9 @@ namespace softpack
               if (dx * dx + dy * dy < d * d)
                 candidates.push_back(j);
             }
-        std::sort(candidates.begin(), candidates.end());
-        for (const auto j : candidates)
-          {
-            first.push_back(i);
-            second.push_back(j);
-          }
+        append_pairs(i, candidates);
       }
-    x_ref = x, y_ref = y, r_ref = r;
-    affine_strain = 0;
-    ++builds;
+    finish_build(x, y, r);
   }
 
   bool BodyPairList::needs_rebuild(const std::vector<double> &x, const std::vector<double> &y,

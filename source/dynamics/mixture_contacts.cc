@@ -144,8 +144,7 @@ namespace softpack
                                            law_with_stiffness(k_r * faces.weight[fq]), overlap, rvx * nx + rvy * ny,
                                            rvx * tx + rvy * ty, m_eff);
             const double fx = fc.normal * nx + fc.tangential * tx, fy = fc.normal * ny + fc.tangential * ty;
-            for (unsigned int a = 0; a < m; ++a)
-              c.node_forces.push_back({std::uint32_t(o + nodes[a]), N[a] * fx, N[a] * fy});
+            c.spread(o, nodes, N, m, fx, fy);
             c.disc_forces.push_back({std::uint32_t(h), -fx, -fy, -a_r * fc.tangential});
             c.records.push_back({lo, hi, cx + a_r * nx, cy + a_r * ny, sign * fx, sign * fy, fc.normal, overlap});
             c.touched = true;
@@ -348,10 +347,8 @@ namespace softpack
                                            law_with_stiffness(k_r * faces.weight[fq]), overlap, vx * nx + vy * ny,
                                            vx * tx + vy * ty, m_eff);
             const double fx = fc.normal * nx + fc.tangential * tx, fy = fc.normal * ny + fc.tangential * ty;
-            for (unsigned int a = 0; a < m; ++a)
-              c.node_forces.push_back({std::uint32_t(oa + nodes[a]), N[a] * fx, N[a] * fy});
-            for (unsigned int a = 0; a < m; ++a)
-              c.node_forces.push_back({std::uint32_t(ob + nodes_b[a]), -(L[a] * fx), -(L[a] * fy)});
+            c.spread(oa, nodes, N, m, fx, fy);
+            c.spread(ob, nodes_b, L, m, -fx, -fy); // N·(−f) = −(N·f): the same bits
             c.records.push_back(
               {lo, hi, 0.5 * (px + best.x), 0.5 * (py + best.y), sign * fx, sign * fy, fc.normal, overlap});
             c.touched = true;

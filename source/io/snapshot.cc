@@ -204,7 +204,6 @@ namespace softpack
     Snapshot read_layout(const std::string &path)
     {
       const QuietHdf5 quiet;
-      require(H5Fis_hdf5(path.c_str()) > 0, "it is not an HDF5 file");
       const Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
       require(file.ok(), "HDF5 cannot open it");
       require(H5Aexists(file, "format") > 0, "it has no 'format' attribute");
@@ -450,15 +449,15 @@ namespace softpack
   {
     if (!std::filesystem::exists(path))
       throw InputError("the snapshot '" + path + "' does not exist");
-    {
-      // A file that is no HDF5 file at all (text, say) is told so by read_layout; the signature
-      // search that decides it reads no HDF5 structure.
-      const QuietHdf5 quiet;
-      if (H5Fis_hdf5(path.c_str()) > 0)
-        file_checksum::check_block(path, user_block_magic, "snapshot");
-    }
     try
       {
+        {
+          // The signature search that tells an HDF5 file reads no HDF5 structure; the checksum
+          // then vouches for the bytes read_layout() reads.
+          const QuietHdf5 quiet;
+          require(H5Fis_hdf5(path.c_str()) > 0, "it is not an HDF5 file");
+        }
+        file_checksum::check_block(path, user_block_magic, "snapshot");
         return read_layout(path);
       }
     catch (const Problem &p)

@@ -49,5 +49,9 @@ namespace softpack
     const PeriodicCell *periodic = nullptr;
 
     void build_periodic(const std::vector<double> &x, const std::vector<double> &y, const std::vector<double> &r);
+    /** Body i's partners (sorted here) appended as pairs (i, j): the order both builds give. */
+    void append_pairs(std::uint32_t i, std::vector<std::uint32_t> &partners);
+    /** The end of a build: the reference positions and radii for needs_rebuild(). */
+    void finish_build(const std::vector<double> &x, const std::vector<double> &y, const std::vector<double> &r);
   };
 } // namespace softpack

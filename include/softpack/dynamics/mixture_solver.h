@@ -218,6 +218,12 @@ namespace softpack
       std::size_t last_begin = 0, last_end = 0, cursor = 0;
       bool        touched = false;
       void clear();
+      /** A point force (fx, fy) spread to the m nodes of a face (first + nodes[a]) by the weights N. */
+      void spread(std::size_t first, const unsigned int *nodes, const double *N, unsigned int m, double fx, double fy)
+      {
+        for (unsigned int a = 0; a < m; ++a)
+          node_forces.push_back({std::uint32_t(first + nodes[a]), N[a] * fx, N[a] * fy});
+      }
     };
 
     void update_soft_bodies(); // centroids, mean velocities, bounding radii
