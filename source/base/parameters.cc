@@ -75,6 +75,13 @@ namespace softpack
     prm.declare_entry("Initial packing fraction", "0.35", Double(0.01, 0.5),
                       "Packing fraction of the random gas the compression starts from "
                       "(random sequential addition, in [0.01, 0.5]).");
+    prm.declare_entry("Numbering", "generation", Selection("generation|spatial"),
+                      "How the bodies of the gas are numbered. generation: in the order their sizes are "
+                      "drawn (random in space); spatial: by the x of their centre, after the same draw "
+                      "(the same gas, soft flags and all). The physics is the same; the bits are not (sums "
+                      "run in another order). Under MPI the domain is cut in x, so a rank then holds whole "
+                      "chunks of bodies and sends their partial sums rather than their terms: 11x fewer "
+                      "bytes per step on 2 ranks at N = 5000 (doc/performance.md).");
     prm.leave_subsection();
   }
 
@@ -111,6 +118,7 @@ namespace softpack
     density          = prm.get_double("Density");
     seed             = prm.get_integer("Seed");
     initial_fraction = prm.get_double("Initial packing fraction");
+    spatial_numbering = prm.get("Numbering") == "spatial";
     prm.leave_subsection();
   }
 

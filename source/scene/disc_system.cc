@@ -19,4 +19,16 @@ namespace softpack
       a += M_PI * r * r;
     return a;
   }
+
+  void DiscSystem::renumber(const std::vector<std::size_t> &order)
+  {
+    auto apply = [&](auto &v) {
+      auto old = v;
+      for (std::size_t k = 0; k < order.size(); ++k)
+        v[k] = old[order[k]];
+    };
+    for (auto *v : {&x, &y, &vx, &vy, &omega, &theta, &fx, &fy, &torque, &radius, &mass, &inv_mass, &inv_inertia})
+      apply(*v);
+    apply(soft);
+  }
 } // namespace softpack

@@ -87,5 +87,17 @@ namespace softpack
     const auto n_soft = static_cast<std::size_t>(std::lround(p.soft_fraction * n));
     for (std::size_t k = 0; k < n_soft; ++k)
       discs.soft[ids[k]] = 1;
+
+    // Numbering = spatial: the same gas numbered by x (y breaks a tie), so that a rank's share of
+    // the domain, cut in x, is a run of whole chunks of bodies.
+    if (p.spatial_numbering)
+      {
+        std::vector<std::size_t> by_x(n);
+        std::iota(by_x.begin(), by_x.end(), 0);
+        std::sort(by_x.begin(), by_x.end(), [&](const std::size_t a, const std::size_t b) {
+          return discs.x[a] < discs.x[b] || (discs.x[a] == discs.x[b] && discs.y[a] < discs.y[b]);
+        });
+        discs.renumber(by_x);
+      }
   }
 } // namespace softpack

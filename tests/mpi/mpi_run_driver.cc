@@ -8,6 +8,9 @@
 //   disc_migration     this driver itself on 2 ranks: a disc shot across the part boundary is
 //                      followed step by step against the serial DemSolver (the same bits) and
 //                      ends owned by the other rank;
+//   run_spatial_numbering  Particles/Numbering = spatial: the generator's gas is the same set of
+//                      discs (positions, radii, soft flags) numbered by x; the run on 2 ranks gives
+//                      the serial run's bits, as with the default numbering;
 //   run_refused_cases  what does not run across ranks: one line from rank 0, exit 2, nothing written;
 //   chunk_sums         this driver itself on 1, 2 and 3 ranks: a pressed lattice numbered column by
 //                      column (so that most chunks of the serial sums lie on one rank, sent as
@@ -20,7 +23,9 @@
 #include <softpack/dynamics/dem_solver.h>
 #include <softpack/io/snapshot.h>
 #include <softpack/parallel/distributed_dem_solver.h>
+#include <softpack/base/parameters.h>
 #include <softpack/scene/disc_system.h>
+#include <softpack/scene/packing_generator.h>
 
 #include <algorithm>
 #include <array>
@@ -191,6 +196,35 @@ namespace
           scratch_left |= e.path().filename().string().rfind("softpack-rank-", 0) == 0;
         report("  no scratch directory of the other ranks left", !scratch_left);
       }
+  }
+
+  // run_spatial_numbering: the generator's two numberings of one gas, then the run on 2 ranks.
+  void spatial_numbering(const std::string &prm, const fs::path &root)
+  {
+    using namespace softpack;
+    ParticleParameters p;
+    p.n_particles   = 300;
+    p.soft_fraction = 0.3;
+    std::array<DiscSystem, 2> gas;
+    Domain                    box;
+    for (const bool spatial : {false, true})
+      {
+        p.spatial_numbering = spatial;
+        generate_random_gas(p, gas[spatial], box);
+      }
+    using Disc = std::array<double, 5>;
+    std::array<std::vector<Disc>, 2> sets;
+    for (const int k : {0, 1})
+      {
+        for (std::size_t i = 0; i < gas[k].size(); ++i)
+          sets[k].push_back({gas[k].x[i], gas[k].y[i], gas[k].radius[i], gas[k].mass[i], double(gas[k].soft[i])});
+      }
+    const bool by_x = std::is_sorted(gas[1].x.begin(), gas[1].x.end()) && !std::is_sorted(gas[0].x.begin(), gas[0].x.end());
+    std::sort(sets[0].begin(), sets[0].end());
+    std::sort(sets[1].begin(), sets[1].end());
+    report("generator, 300 discs, 30 % soft: spatial numbering is by x (generation's is not)", by_x);
+    report("  the same discs (position, radius, mass, soft flag), bit for bit", sets[0] == sets[1]);
+    against_serial(prm, root, {2});
   }
 
   // disc_migration, the MPI side: 2 ranks, a row of discs and one shot across the boundary.
@@ -395,6 +429,8 @@ int main(int argc, char **argv)
     migration(fs::canonical("/proc/self/exe"));
   else if (test == "chunk_sums")
     chunk_sums(fs::canonical("/proc/self/exe"));
+  else if (test == "run_spatial_numbering")
+    spatial_numbering(prm, root);
   else if (test == "run_refused_cases")
     refused(prm, root);
   else

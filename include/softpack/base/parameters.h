@@ -21,6 +21,7 @@ namespace softpack
     double       density          = 2500.; // ρ [kg/m³]
     unsigned int seed             = 1;
     double       initial_fraction = 0.35; // packing fraction of the random gas
+    bool         spatial_numbering = false; // Numbering = spatial: the gas's discs numbered by x
 
     static void declare_parameters(dealii::ParameterHandler &prm);
     void        parse_parameters(dealii::ParameterHandler &prm);

@@ -35,5 +35,8 @@ namespace softpack
     void set_disc(std::size_t i, double r, double density);
 
     double total_area() const;
+
+    /** Renumbers the discs: disc k becomes the old disc order[k] (every field moves with it). */
+    void renumber(const std::vector<std::size_t> &order);
   };
 } // namespace softpack
