@@ -5,7 +5,7 @@ Usage: /usr/bin/python3 scripts/plot_shear_study.py [STUDY_DIR]   (default doc/s
 Reads every finished run under STUDY_DIR/runs (summary.json: the steady means over the second half
 of the shear strain; shear.csv: the curves) and writes STUDY_DIR/shear_study.md (per soft fraction:
 mean ± standard error over the seeds of the steady mu_eff = <tau>/<sigma_n>, sigma_n/sigma0, phi,
-z, n and S, and the number of seeds) and STUDY_DIR/shear_study.png ((a) mu_eff, (b) phi, (c) S
+z, n and S, S of the jammed state before the shear, and the number of seeds) and STUDY_DIR/shear_study.png ((a) mu_eff, (b) phi, (c) S
 against kappa, error bars the standard error over the seeds; (d) S against gamma, each run a thin
 line, the seeds' mean per kappa a thick one). Runs still missing are listed, not guessed.
 """
@@ -27,7 +27,7 @@ from plot_shear import columns as curves  # noqa: E402  (shear.csv as named colu
 study = sys.argv[1] if len(sys.argv) > 1 else "doc/study/shear"
 measures = [("mu_eff", "shear_steady_mu_eff"), ("sigma_n/sigma0", "shear_steady_normal_stress_over_sigma0"),
             ("phi", "shear_steady_phi"), ("z", "shear_steady_z"), ("n", "shear_steady_mean_cell_order"),
-            ("S", "shear_steady_coaxiality_S")]
+            ("S", "shear_steady_coaxiality_S"), ("S at gamma = 0 (jammed)", "S_jammed")]
 
 
 def mean_se(v):
@@ -50,6 +50,9 @@ for d in sorted(glob.glob(os.path.join(study, "runs", "*", "*"))):
     kappa = summ.get("soft_fraction", None)
     if kappa is None:  # the run directory names the value
         kappa = float(os.path.basename(d).split("=")[1])
+    # S of the jammed state the shear starts from: shear.csv's first row (gamma = 0).
+    start = curves(os.path.join(d, "shear.csv"))["coaxiality_S"]
+    summ["S_jammed"] = float(start[0]) if len(start) else float("nan")
     runs.setdefault(kappa, []).append((d, summ))
 if not runs:
     sys.exit(f"plot_shear_study.py: no finished run under {study}/runs")
