@@ -7,7 +7,8 @@
 # With SEEDS the sweep sweeps Particles/Seed as its first (slowest) entry, so that every (kappa, mu)
 # of the first seed finishes before the second seed starts: a study stopped early has whole seeds.
 # Writes OUTDIR/study.prm (includes prm/paper_study.prm, relative to the repository root, and sets
-# Number of particles = N and Output directory = OUTDIR), runs `softpack sweep` on it (20 runs,
+# Number of particles = N and Output directory = OUTDIR; a tail below "# Kept when regenerated" in
+# an existing study.prm is kept), runs `softpack sweep` on it (20 runs,
 # Sweep/Parallel runs of paper_study.prm at a time) and then scripts/plot_study.py OUTDIR
 # (figures and trends.json into OUTDIR/figures). Resumable: run the same command again and the
 # sweep keeps its finished runs and goes on with the others; the figures are redrawn from
@@ -57,6 +58,12 @@ subsection Sweep
   set Entries = Particles/Seed: ${SEEDS//,/, }; $entries
 end
 PRM
+fi
+# A study directory may pin entries for its own runs (e.g. the contact law it started with) below
+# the line "# Kept when regenerated": that tail is carried into the regenerated file.
+marker='# Kept when regenerated'
+if [ -f "$prm" ] && grep -qx "$marker.*" "$prm"; then
+  sed -n "/^$marker/,\$p" "$prm" >> "$prm.new"
 fi
 # Keep an identical file untouched (the sweep refuses finished runs with other parameters anyway).
 if [ -f "$prm" ] && cmp -s "$prm" "$prm.new"; then rm "$prm.new"; else mv "$prm.new" "$prm"; fi
