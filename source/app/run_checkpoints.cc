@@ -1,7 +1,9 @@
 #include <softpack/app/run_checkpoints.h>
 #include <softpack/base/input_error.h>
 #include <softpack/base/parameters.h>
+#include <softpack/base/mpi.h>
 #include <softpack/io/checkpoint.h>
+#include <softpack/parallel/rank_archives.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -133,7 +135,12 @@ namespace softpack
     , resume(p.checkpoint.resume)
     , verbose(!p.output.testing)
     , last_written(std::chrono::steady_clock::now())
-  {}
+  {
+    // Under MPI the ranks other than 0 write into scratch directories of their own: the
+    // checkpoint is rank 0's, which every rank reads on a resume (rank 0 alone writes it).
+    mpi::broadcast(file);
+    verbose = verbose && mpi::rank() == 0;
+  }
 
   std::optional<StateArchive> RunCheckpoints::find()
   {
@@ -148,6 +155,7 @@ namespace softpack
         c.get_text("parameters");
         run_state(c);
         check_shapes(c);
+        take_rank_archive(c);
       }
     catch (const InputError &e)
       {
@@ -185,8 +193,13 @@ namespace softpack
       return false;
     if (step_interval > 0 && step >= last_step_written + step_interval)
       return true;
-    return interval > 0 &&
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - last_written).count() >= interval;
+    if (interval <= 0)
+      return false;
+    // By rank 0's clock: the ranks must agree, since writing one is collective.
+    std::vector<long long> due_now{
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - last_written).count() >= interval};
+    mpi::broadcast(due_now);
+    return due_now[0] != 0;
   }
 
   void RunCheckpoints::write(StateArchive &c, const RunState &s)
@@ -205,7 +218,10 @@ namespace softpack
     c.put_integer("run/relaxing", s.relaxing ? 1 : 0);
     c.put_integer("run/step_lowerings", s.step_lowerings);
     c.put_text("parameters", prm_text);
-    write_checkpoint(c, file);
+    if (mpi::n_ranks() > 1)
+      gather_rank_archives(c);
+    if (mpi::rank() == 0)
+      write_checkpoint(c, file);
     last_written      = std::chrono::steady_clock::now();
     last_step_written = s.step;
     if (verbose)
@@ -215,6 +231,8 @@ namespace softpack
 
   void RunCheckpoints::finished() const
   {
+    if (mpi::rank() != 0)
+      return;
     std::filesystem::remove(file);
     std::filesystem::remove(file + ".tmp"); // left by a kill during a write
   }

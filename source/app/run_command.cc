@@ -7,7 +7,9 @@
 #include <softpack/base/mpi.h>
 #include <softpack/base/parallel.h>
 #include <softpack/base/parameters.h>
+#include <softpack/io/checkpoint.h>
 #include <softpack/parallel/distributed_run.h>
+#include <softpack/parallel/rank_archives.h>
 
 #include <cmath>
 #include <cstdio>
@@ -62,25 +64,34 @@ namespace softpack
      * cannot run so is refused by rank 0 in one line (exit 2 on every rank) before anything is
      * written. Every rank runs the same loading run (its decisions follow from global sums);
      * rank 0 writes the outputs, the others run it into a scratch directory of their own, removed
-     * at the end, with their screen output dropped. Checkpoints are off (neither written by time
-     * nor resumed).
+     * at the end, with their screen output dropped. Checkpoints are rank 0's file, holding every
+     * rank's part (app/run_checkpoints.h); the same number of ranks resumes them.
      */
     int run_on_ranks(Parameters p, const std::string &prm_text, const std::string &prm_file)
     {
       const unsigned int n_ranks = mpi::n_ranks(), rank = mpi::rank();
       std::string        refusal = distributed_run_refusal(p, n_ranks);
-      if (refusal.empty() && p.checkpoint.resume && std::filesystem::exists(p.output_directory + "/checkpoint.h5"))
-        refusal = "the Output directory '" + p.output_directory + "' holds a checkpoint (checkpoint.h5), and resuming on " +
-                  std::to_string(n_ranks) + " MPI ranks is not built: resume it without mpirun, or set " +
-                  "Checkpoint/Resume = never, or choose another Output directory";
+      // A checkpoint of another rank count: refused here, in one line, rather than by every rank
+      // at once inside the run (which would end the job through MPI_Abort).
+      const std::string checkpoint = p.output_directory + "/checkpoint.h5";
+      if (refusal.empty() && rank == 0 && p.checkpoint.resume && std::filesystem::exists(checkpoint))
+        try
+          {
+            if (const std::string why = rank_count_mismatch(read_checkpoint(checkpoint)); !why.empty())
+              refusal = "cannot resume: " + why + "; set Checkpoint/Resume = never to start anew (the checkpoint "
+                        "is then overwritten), or choose another Output directory";
+          }
+        catch (const InputError &)
+          {
+            // A damaged checkpoint: the run itself refuses it, naming what is wrong.
+          }
+      mpi::broadcast(refusal);
       if (!refusal.empty())
         {
           if (rank == 0)
             std::cerr << "softpack: error: " << refusal << std::endl;
           return 2;
         }
-      p.checkpoint.interval = 0;
-      p.checkpoint.resume   = false;
       // The cores of each rank as its threads, unless the file says how many.
       const unsigned int cores = mpi::cores_of_this_rank();
       parallel::set_thread_limit(p.n_threads > 0 ? p.n_threads : cores);

@@ -94,6 +94,16 @@ namespace softpack::mpi
     MPI_Bcast(values.data(), static_cast<int>(n), MPI_LONG_LONG, 0, MPI_COMM_WORLD);
   }
 
+  void broadcast(std::string &text)
+  {
+    if (!running())
+      return;
+    long long n = text.size();
+    MPI_Bcast(&n, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
+    text.resize(n);
+    MPI_Bcast(text.data(), static_cast<int>(n), MPI_CHAR, 0, MPI_COMM_WORLD);
+  }
+
   unsigned int cores_of_this_rank()
   {
     if (!running())

@@ -11,6 +11,7 @@
 #include <softpack/dynamics/disc_integration.h>
 #include <softpack/dynamics/wall_contacts.h>
 #include <softpack/parallel/distributed_dem_solver.h>
+#include <softpack/parallel/rank_archives.h>
 #include <softpack/scene/scene_archive.h>
 
 #include <mpi.h>
@@ -530,8 +531,6 @@ namespace softpack
 
   void DistributedDemSolver::step(const double rate_x, const double rate_y)
   {
-    if (frozen)
-      throw InputError("stepping on from a loaded state is not built on several MPI ranks");
     disc_integration::kick_and_drift(local, owned, dt);
     if (rate_x != 0 || rate_y != 0)
       {
@@ -757,7 +756,7 @@ namespace softpack
 
   void DistributedDemSolver::gather() const
   {
-    if (view_valid || frozen)
+    if (view_valid)
       return;
     std::vector<double> mine;
     for (const auto k : owned)
@@ -864,6 +863,7 @@ namespace softpack
 
   void DistributedDemSolver::save(StateArchive &c) const
   {
+    // The whole packing (what a snapshot and the fall-back need, the same on every rank) ...
     gather();
     softpack::save(c, "discs/", global);
     softpack::save(c, "", domain);
@@ -874,12 +874,45 @@ namespace softpack
     c.put("mpi/pair_history", loaded_history);
     c.put("mpi/wall_force", std::vector<double>(wall_force.begin(), wall_force.end()));
     c.put("mpi/stiffness", std::vector<double>(stiffness.begin(), stiffness.end()));
+    c.put("mpi/time_step", dt);
+    c.put("mpi/strip_fraction", strip_fraction);
+    // ... and this rank's part, everything its next steps read: its discs and their order, the
+    // list as last built (its pairs decide the chunks of the sums, so a list built anew would
+    // change the bits), the halo and the chunks' owners (rank_archives.h gathers the parts).
+    const std::string &l = rank_archive_local;
+    softpack::save(c, l + "discs/", local);
+    c.put_integers(l + "gid", gid);
+    c.put_integers(l + "owned", owned);
+    list.save(c, l + "list/");
+    c.put(l + "pair_fx", pair_fx);
+    c.put(l + "pair_fy", pair_fy);
+    c.put(l + "pair_tq_first", pair_tq_first);
+    c.put(l + "pair_tq_second", pair_tq_second);
+    c.put_integers(l + "global_pair_index", global_pair_index);
+    c.put_integers(l + "disc_chunk_owner", disc_chunk_owner);
+    c.put_integers(l + "pair_chunk_owner", pair_chunk_owner);
+    for (const auto &[name, lists] : {std::pair{"send_to", &send_to}, std::pair{"receive_from", &receive_from}})
+      {
+        std::vector<std::uint64_t> offsets{0}, all;
+        for (const auto &v : *lists)
+          {
+            all.insert(all.end(), v.begin(), v.end());
+            offsets.push_back(all.size());
+          }
+        c.put_integers(l + name + "_offsets", offsets);
+        c.put_integers(l + name, all);
+      }
+    c.put(l + "x_ref", x_ref);
+    c.put(l + "y_ref", y_ref);
+    c.put(l + "scalars", std::vector<double>{affine_strain, double(builds), double(arrivals), double(term_slot),
+                                              halo_bytes, ghosts_sum, double(steps)});
   }
 
   void DistributedDemSolver::load(const StateArchive &c)
   {
-    // Only the fall-back on the last good state reaches here on several ranks (checkpoints are
-    // refused there): the state is restored for its outputs, not for stepping.
+    if (c.get_real("mpi/time_step") != dt)
+      throw InputError("the checkpoint's time step differs from this run's: it was written by another "
+                       "version of softpack or from another initial state");
     softpack::load(c, "discs/", global);
     softpack::load(c, "", domain);
     loaded_first   = c.get_integers<std::uint32_t>("mpi/pair_first");
@@ -890,9 +923,54 @@ namespace softpack
     const auto &w = c.get_reals("mpi/wall_force"), &k = c.get_reals("mpi/stiffness");
     for (unsigned int a = 0; a < 4; ++a)
       wall_force[a] = w.at(a);
-    stiffness  = {{k.at(0), k.at(1)}};
-    frozen     = true;
-    view_valid = true;
+    stiffness      = {{k.at(0), k.at(1)}};
+    strip_fraction = c.get_reals("mpi/strip_fraction");
+
+    const std::string &l = rank_archive_local;
+    gid                  = c.get_integers<std::uint32_t>(l + "gid");
+    const std::size_t n  = gid.size();
+    local.resize(n);
+    softpack::load(c, l + "discs/", local);
+    owned = c.get_integers<std::uint32_t>(l + "owned");
+    is_owned.assign(n, 0);
+    list.load(c, l + "list/");
+    pair_fx           = c.get_reals(l + "pair_fx");
+    pair_fy           = c.get_reals(l + "pair_fy");
+    pair_tq_first     = c.get_reals(l + "pair_tq_first");
+    pair_tq_second    = c.get_reals(l + "pair_tq_second");
+    global_pair_index = c.get_integers<std::uint64_t>(l + "global_pair_index");
+    disc_chunk_owner  = c.get_integers<int>(l + "disc_chunk_owner");
+    pair_chunk_owner  = c.get_integers<int>(l + "pair_chunk_owner");
+    x_ref             = c.get_reals(l + "x_ref");
+    y_ref             = c.get_reals(l + "y_ref");
+    const auto s      = c.get_reals(l + "scalars");
+
+    // A damaged part must not send the step loop out of its arrays.
+    bool ok = strip_fraction.size() == n_ranks + 1 && x_ref.size() == n &&
+              std::all_of(list.second.begin(), list.second.end(), [&](const std::uint32_t i) { return i < n; }) &&
+              y_ref.size() == n && s.size() == 7 && pair_fx.size() == list.n_pairs() &&
+              pair_fy.size() == list.n_pairs() && pair_tq_first.size() == list.n_pairs() &&
+              pair_tq_second.size() == list.n_pairs() && global_pair_index.size() == list.n_pairs() &&
+              std::is_sorted(gid.begin(), gid.end()) && (gid.empty() || gid.back() < n_global) &&
+              disc_chunk_owner.size() == parallel::n_chunks(n_global, chunk_size);
+    for (const auto o : owned)
+      ok = ok && o < n && !is_owned[o] && (is_owned[o] = 1);
+    for (const auto &[name, lists] : {std::pair{"send_to", &send_to}, std::pair{"receive_from", &receive_from}})
+      {
+        const auto offsets = c.get_integers<std::uint64_t>(l + name + "_offsets");
+        const auto all     = c.get_integers<std::uint32_t>(l + name);
+        ok                 = ok && offsets.size() == n_ranks + 1 && offsets.front() == 0 && offsets.back() == all.size() &&
+             std::is_sorted(offsets.begin(), offsets.end()) &&
+             std::all_of(all.begin(), all.end(), [&](const std::uint32_t i) { return i < n; });
+        lists->assign(n_ranks, {});
+        for (unsigned int r = 0; ok && r < n_ranks; ++r)
+          (*lists)[r].assign(all.begin() + offsets[r], all.begin() + offsets[r + 1]);
+      }
+    if (!ok)
+      throw InputError("the checkpoint's part of MPI rank " + std::to_string(rank) + " is damaged");
+    affine_strain = s[0], builds = (unsigned long)(s[1]), arrivals = (unsigned long)(s[2]);
+    term_slot = std::size_t(s[3]), halo_bytes = s[4], ghosts_sum = s[5], steps = (unsigned long)(s[6]);
+    view_valid = false;
   }
 
   std::vector<std::pair<std::string, double>> DistributedDemSolver::timings() const

@@ -37,9 +37,6 @@ namespace softpack
     if (p.domain.boundary == DomainParameters::Boundary::periodic)
       return "the entry 'Domain/Boundary' = periodic" + on + "a periodic cell does not run across ranks yet; "
              "allowed: walls (or run it without mpirun)";
-    if (p.checkpoint.step_interval > 0)
-      return "the entry 'Checkpoint/Step interval' = " + std::to_string(p.checkpoint.step_interval) + on +
-             "checkpoints are not written across ranks yet; allowed: 0";
     if (p.compression.initial_state.empty() && p.particles.n_particles < n_ranks)
       return "the entry 'Particles/Number of particles' = " + std::to_string(p.particles.n_particles) + on +
              "more ranks than discs; allowed: " + std::to_string(n_ranks) + " or more (or fewer ranks)";

@@ -11,6 +11,8 @@
 //   run_spatial_numbering  Particles/Numbering = spatial: the generator's gas is the same set of
 //                      discs (positions, radii, soft flags) numbered by x; the run on 2 ranks gives
 //                      the serial run's bits, as with the default numbering;
+//   run_kill_resume    checkpoints across ranks: a 2-rank run killed at its first checkpoint, refused
+//                      on 3 ranks and without MPI, resumed on 2 ranks to the serial run's bits;
 //   run_refused_cases  what does not run across ranks: one line from rank 0, exit 2, nothing written;
 //   chunk_sums         this driver itself on 1, 2 and 3 ranks: a pressed lattice numbered column by
 //                      column (so that most chunks of the serial sums lie on one rank, sent as
@@ -39,6 +41,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <csignal>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -227,6 +231,102 @@ namespace
     against_serial(prm, root, {2});
   }
 
+  // The processes of session @p sid (mpirun's ranks keep its session, not its process group).
+  std::vector<pid_t> session_processes(const pid_t sid)
+  {
+    std::vector<pid_t> found;
+    for (const auto &entry : fs::directory_iterator("/proc"))
+      {
+        const std::string name = entry.path().filename();
+        if (name.find_first_not_of("0123456789") != std::string::npos)
+          continue;
+        std::string stat = read(entry.path() / "stat");
+        const auto  close = stat.rfind(')');
+        if (close == std::string::npos)
+          continue;
+        std::istringstream rest(stat.substr(close + 2));
+        std::string        state;
+        long               ppid = 0, pgrp = 0, session = 0;
+        rest >> state >> ppid >> pgrp >> session;
+        if (session == sid && state != "Z")
+          found.push_back(std::stoi(name));
+      }
+    return found;
+  }
+
+  // run_kill_resume: a run on 2 ranks killed (mpirun and every rank, SIGKILL) as soon as its first
+  // checkpoint is there; resuming it on 3 ranks or without MPI is refused (one line, exit 2, the
+  // checkpoint untouched); resumed on 2 ranks it ends with the uninterrupted serial run's bits.
+  void kill_and_resume(const std::string &prm, const fs::path &root)
+  {
+    std::string out;
+    int         code = run({SOFTPACK_BINARY, "run", prm}, out);
+    std::cout << "uninterrupted, without MPI: exit status " << code << "\n";
+    const fs::path serial = root.string() + ".serial";
+    fs::remove_all(serial);
+    fs::rename(root, serial);
+
+    std::cout.flush();
+    const std::vector<std::string> args = on_ranks(2, {SOFTPACK_BINARY, "run", prm});
+    const pid_t                    pid  = fork();
+    if (pid == 0)
+      {
+        setsid();
+        if (!std::freopen("killed.log", "w", stdout) || !std::freopen("killed.log", "a", stderr))
+          _exit(127);
+        std::vector<char *> argv;
+        for (const auto &a : args)
+          argv.push_back(const_cast<char *>(a.c_str()));
+        argv.push_back(nullptr);
+        execv(argv[0], argv.data());
+        _exit(127);
+      }
+    const fs::path checkpoint = root / "checkpoint.h5";
+    while (!fs::exists(checkpoint) && waitpid(pid, nullptr, WNOHANG) == 0)
+      usleep(2000);
+    for (int round = 0; round < 200; ++round)
+      {
+        const auto alive = session_processes(pid);
+        if (alive.empty())
+          break;
+        for (const pid_t q : alive)
+          kill(q, SIGKILL);
+        waitpid(pid, nullptr, WNOHANG);
+        usleep(10000);
+      }
+    waitpid(pid, nullptr, 0);
+    report("killed on 2 ranks with a checkpoint and no final state", fs::exists(checkpoint) && !fs::exists(root / "final.h5"));
+    const std::string saved = read(checkpoint);
+
+    for (const int k : {3, 1})
+      {
+        code = run(k == 1 ? std::vector<std::string>{SOFTPACK_BINARY, "run", prm} : on_ranks(k, {SOFTPACK_BINARY, "run", prm}),
+                   out);
+        std::size_t n_lines = 0;
+        for (const auto &line : lines_of(out))
+          if (line.rfind("softpack:", 0) == 0)
+            {
+              std::cout << line << "\n";
+              ++n_lines;
+            }
+        std::cout << "resumed " << (k == 1 ? std::string("without MPI") : "on " + std::to_string(k) + " ranks")
+                  << ": exit status " << code << "\n";
+        report("  one line from softpack", n_lines == 1);
+        report("  the checkpoint untouched, nothing else written", read(checkpoint) == saved && !fs::exists(root / "final.h5"));
+      }
+
+    code = run(on_ranks(2, {SOFTPACK_BINARY, "run", prm}), out);
+    std::cout << "resumed on 2 ranks: exit status " << code << "\n";
+    report("  it said it resumed", out.find("resuming from") != std::string::npos);
+    report("  final.h5 identical to the uninterrupted serial run's, bit for bit",
+           same_snapshot(serial / "final.h5", root / "final.h5"));
+    report("  summary.json identical (wall-clock, thread, rank and halo fields aside)",
+           json_compared(serial / "summary.json") == json_compared(root / "summary.json") &&
+             !read(root / "summary.json").empty());
+    report("  time_series.csv identical", read(serial / "time_series.csv") == read(root / "time_series.csv"));
+    report("  the checkpoint gone at the end", !fs::exists(checkpoint));
+  }
+
   // disc_migration, the MPI side: 2 ranks, a row of discs and one shot across the boundary.
   int migration_on_ranks()
   {
@@ -379,7 +479,6 @@ namespace
       {"subsection Particles\n  set Number of particles = 2\nend\n", 3},
       {"subsection Particles\n  set Soft fraction = 0.5\nend\n", 2},
       {"subsection Domain\n  set Boundary = periodic\nend\n", 2},
-      {"subsection Checkpoint\n  set Step interval = 100\nend\n", 2},
       {"set Scene = single grain\n", 2}};
     int k = 0;
     for (const auto &[change, n_ranks] : cases)
@@ -431,6 +530,8 @@ int main(int argc, char **argv)
     chunk_sums(fs::canonical("/proc/self/exe"));
   else if (test == "run_spatial_numbering")
     spatial_numbering(prm, root);
+  else if (test == "run_kill_resume")
+    kill_and_resume(prm, root);
   else if (test == "run_refused_cases")
     refused(prm, root);
   else

@@ -49,6 +49,8 @@ namespace softpack
 
     /** Rank 0's @p values on every rank (collective; unchanged without MPI). */
     void broadcast(std::vector<long long> &values);
+    /** Rank 0's @p text on every rank (collective; unchanged without MPI). */
+    void broadcast(std::string &text);
 
     /**
      * The cores this rank may give its child processes: the CPUs of its affinity mask (mpirun

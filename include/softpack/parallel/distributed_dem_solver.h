@@ -44,8 +44,10 @@ namespace softpack
    * The queries of the run loop (bodies(), network(), state(), kinetic_energies(),
    * velocity_power(), save()) gather the whole packing on every rank: they are collective, and
    * every rank must ask them at the same points, which the loading run does since all its
-   * decisions follow from globally reduced values. load() restores a saved state for output only
-   * (the fall-back on the last good state): stepping on from it, and checkpoints, are not built.
+   * decisions follow from globally reduced values. save() puts beside the whole packing this
+   * rank's own part (its discs, its list as last built, the halo, the chunks' owners) under
+   * rank_archive_local (parallel/rank_archives.h); load() restores both, so that the same
+   * number of ranks steps on from a checkpoint with the bits of the run that wrote it.
    */
   class DistributedDemSolver : public PackingSolver
   {
@@ -180,6 +182,5 @@ namespace softpack
     mutable std::vector<std::uint32_t> loaded_first, loaded_second; // pairs with a force or a spring
     mutable std::vector<double>        loaded_fx, loaded_fy, loaded_history;
     mutable bool                       view_valid = false;
-    bool                               frozen     = false; // load() was called
   };
 } // namespace softpack
