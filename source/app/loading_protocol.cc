@@ -4,6 +4,7 @@
 // and the final outputs (SPEC §8). The protocols (the built-in isotropic compression of
 // app/compression_run.cc, a user's) only decide what the walls do.
 #include <softpack/analysis/packing_metrics.h>
+#include <softpack/app/biaxial_compression.h>
 #include <softpack/app/compression_run.h>
 #include <softpack/app/loading_protocol.h>
 #include <softpack/app/run_checkpoints.h>
@@ -41,6 +42,7 @@ namespace softpack
       NamedRegistry<LoadingProtocol, Parameters> r("loading protocol");
       r.add("isotropic compression", [](const Parameters &p) { return make_isotropic_compression(p); });
       r.add("simple shear", [](const Parameters &p) { return make_simple_shear(p); });
+      r.add("biaxial compression", [](const Parameters &p) { return make_biaxial_compression(p); });
       return r;
     }();
     return registry;

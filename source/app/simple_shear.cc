@@ -4,18 +4,16 @@
 // servo on the cell height. It is a protocol, not a Scene: the run loop, the outputs and the
 // checkpoints of LoadingRun are those of the compression, and the isotropic stage is that
 // protocol itself, run first.
-#include <softpack/analysis/cell_network.h>
-#include <softpack/analysis/cell_stress.h>
-#include <softpack/analysis/quadrons.h>
-#include <softpack/app/commands.h>
 #include <softpack/app/compression_run.h>
 #include <softpack/app/loading_protocol.h>
+#include <softpack/app/protocol_series.h>
+#include <softpack/app/protocol_snapshots.h>
 #include <softpack/app/simple_shear.h>
+#include <softpack/base/batch_means.h>
 #include <softpack/base/input_error.h>
 #include <softpack/base/parameters.h>
 #include <softpack/base/state_archive.h>
 #include <softpack/dynamics/packing_solver.h>
-#include <softpack/io/csv_writer.h>
 #include <softpack/io/json_writer.h>
 
 #include <algorithm>
@@ -51,66 +49,6 @@ namespace softpack
     // The steady half of the strain is cut into this many blocks of steps for the stresses' errors.
     constexpr unsigned int n_blocks = 10;
 
-    // n̄ and S of the cell analysis (SPEC §3–§5) of the network now; NaN where it cannot be made.
-    std::pair<double, double> cell_measures(const ContactNetwork &net, const double relative_threshold)
-    {
-      try
-        {
-          CellNetworkOptions options;
-          options.relative_force_threshold = relative_threshold;
-          options.periodic                 = net.periodic;
-          const CellNetwork  cn = build_cell_network(net, options);
-          const QuadronSet   qs = compute_quadrons(cn);
-          const CellStresses st = compute_cell_stresses(net, cn, qs);
-          double             n  = 0;
-          for (const auto &c : cn.cells)
-            n += c.order;
-          if (cn.cells.empty())
-            return {NAN, NAN};
-          return {n / cn.cells.size(), st.coaxiality};
-        }
-      catch (const std::exception &)
-        {
-          return {NAN, NAN};
-        }
-    }
-
-    /**
-     * Mean and standard error of @p v by batch means: the series cut into (at most) ten
-     * consecutive blocks, the error the blocks' standard deviation over √blocks, so that rows
-     * correlated over less than a block do not shrink it. NaN entries are left out.
-     */
-    std::pair<double, double> mean_and_error(const std::vector<double> &v)
-    {
-      std::vector<double> x;
-      for (const double a : v)
-        if (std::isfinite(a))
-          x.push_back(a);
-      if (x.empty())
-        return {NAN, NAN};
-      double m = 0;
-      for (const double a : x)
-        m += a;
-      m /= x.size();
-      const std::size_t n_blocks = std::min<std::size_t>(10, x.size());
-      if (n_blocks < 2)
-        return {m, NAN};
-      std::vector<double> blocks(n_blocks, 0.0);
-      std::vector<std::size_t> counts(n_blocks, 0);
-      for (std::size_t k = 0; k < x.size(); ++k)
-        {
-          const std::size_t b = k * n_blocks / x.size();
-          blocks[b] += x[k];
-          ++counts[b];
-        }
-      double bm = 0, var = 0;
-      for (std::size_t b = 0; b < n_blocks; ++b)
-        bm += (blocks[b] /= counts[b]) / n_blocks;
-      for (const double b : blocks)
-        var += (b - bm) * (b - bm) / (n_blocks - 1);
-      return {m, std::sqrt(var / n_blocks)};
-    }
-
     class SimpleShear : public LoadingProtocol
     {
     public:
@@ -128,8 +66,7 @@ namespace softpack
         c.put("shear/block_tau", block_tau);
         c.put("shear/block_sigma_n", block_sigma_n);
         c.put("shear/block_steps", block_steps);
-        for (std::size_t k = 0; k < shear_columns().size(); ++k)
-          c.put("shear/rows/" + shear_columns()[k], rows[k]);
+        rows.save(c);
       }
 
       void load(const StateArchive &c) override
@@ -143,11 +80,7 @@ namespace softpack
             block_sigma_n = c.get_reals("shear/block_sigma_n");
             block_steps   = c.get_reals("shear/block_steps");
           }
-        for (std::size_t k = 0; k < shear_columns().size(); ++k)
-          {
-            const std::string key = "shear/rows/" + shear_columns()[k];
-            rows[k]               = c.has(key) ? c.get_reals(key) : std::vector<double>();
-          }
+        rows.load(c);
       }
 
       std::string describe(const LoadingRun &r) const override
@@ -158,14 +91,7 @@ namespace softpack
       void add_summary(JsonObject &summary, const LoadingRun &r) const override;
 
     private:
-      std::vector<double> &column(const std::string &name)
-      {
-        return rows[std::find(shear_columns().begin(), shear_columns().end(), name) - shear_columns().begin()];
-      }
-      const std::vector<double> &column(const std::string &name) const
-      {
-        return rows[std::find(shear_columns().begin(), shear_columns().end(), name) - shear_columns().begin()];
-      }
+      const std::vector<double> &column(const std::string &name) const { return rows.column(name); }
 
       /** σ_n, γ̇ of the shear stage from the parameters. */
       static double normal_stress(const Parameters &p)
@@ -180,7 +106,7 @@ namespace softpack
       std::unique_ptr<LoadingProtocol> isotropic;
       bool                             shearing   = false;
       unsigned long                    first_step = 0; // the step the shear began at
-      std::vector<std::vector<double>> rows = std::vector<std::vector<double>>(shear_columns().size());
+      ProtocolSeries                   rows{shear_columns(), "shear/rows/"}; // shear.csv
       // Σ τ, Σ σ_n and the steps of each block of the steady half (γ ≥ γ_total / 2), every step.
       std::vector<double> block_tau = std::vector<double>(n_blocks, 0.0), block_sigma_n = block_tau,
                           block_steps = block_tau;
@@ -219,11 +145,9 @@ namespace softpack
       const StressServo      servo     = r.servo(sigma_n, gamma_dot);
       const JammingCriterion criterion = r.criterion(sigma_n);
       const std::string      dir       = r.output_directory();
-      const auto &columns = shear_columns();
-      CsvWriter   series  = r.resumed_from() && r.resumed_from()->has("shear/stage") &&
-                               r.resumed_from()->get_integer("shear/stage") == 1 ?
-                              CsvWriter(dir + "/shear.csv", columns, double(s.step)) :
-                              CsvWriter(dir + "/shear.csv", columns);
+      rows.open(dir + "/shear.csv",
+                r.resumed_from() && r.resumed_from()->has("shear/stage") && r.resumed_from()->get_integer("shear/stage") == 1,
+                double(s.step));
       if (!p.output.testing && s.step == first_step)
         std::printf("shear stage: gamma_dot %.6g 1/s (I = %g), sigma_n %.6g Pa, %lu steps to gamma = %g\n", gamma_dot,
                     p.shear.inertial_number, sigma_n, n_steps, p.shear.shear_strain);
@@ -232,14 +156,12 @@ namespace softpack
         const PeriodicCell  &cell = *solver.periodic_cell();
         const double         tau  = -solver.wall_stress_xy(), sn = solver.wall_stress_yy();
         const auto           ke   = r.jamming().kinetic_energy_per_particle;
-        const auto [n_bar, S]     = cell_measures(r.network(), p.analysis.force_threshold);
+        const auto [n_bar, S]     = cell_order_and_coaxiality(r.network(), p.analysis.force_threshold);
         const std::vector<double> row{double(s.step), s.time, (s.step - first_step) * d_gamma, tau / sigma0,
                                       sn / sigma0,    tau / sn, cell.area(), r.metrics().phi, r.metrics().z,
                                       double(r.metrics().n_rattlers), n_bar, S, ke, s.rate_y,
                                       cell.b_x() / cell.b_y()};
-        series.row(row);
-        for (std::size_t k = 0; k < row.size(); ++k)
-          rows[k].push_back(row[k]);
+        rows.row(row);
       };
       if (s.step == first_step) // the jammed state the shear starts from
         add_row();
@@ -270,17 +192,7 @@ namespace softpack
             {
               char name[64];
               std::snprintf(name, sizeof name, "shear_gamma_%.4g", k * d_gamma);
-              r.write_state(dir + "/" + name + ".h5");
-              if (p.analysis.enabled)
-                {
-                  std::vector<std::string> args{dir + "/" + name + ".h5", "-o", dir + "/" + name, "--no-figures"};
-                  char threshold[32];
-                  std::snprintf(threshold, sizeof threshold, "%.17g", p.analysis.force_threshold);
-                  args.insert(args.end(), {"--force-threshold", threshold});
-                  if (p.output.testing)
-                    std::fflush(stdout);
-                  analyse_command(args);
-                }
+              write_analysed_snapshot(r, name);
             }
           if (r.progress_due())
             {
@@ -323,7 +235,7 @@ namespace softpack
             sn_b.push_back(block_sigma_n[b] / block_steps[b] / sigma0);
           }
       auto add = [&](const std::string &key, const double m, const std::vector<double> &blocks) {
-        const double e = mean_and_error(blocks).second;
+        const double e = batch_mean_and_error(blocks).second;
         summary.add("shear_steady_" + key, steps > 0 && std::isfinite(m) ? std::optional<double>(m) : std::nullopt);
         summary.add("shear_steady_" + key + "_se", std::isfinite(e) ? std::optional<double>(e) : std::nullopt);
       };
@@ -342,7 +254,7 @@ namespace softpack
           std::vector<double> v;
           for (const auto k : steady)
             v.push_back(column(name)[k]);
-          const auto [m, e] = mean_and_error(v);
+          const auto [m, e] = batch_mean_and_error(v);
           summary.add("shear_steady_" + key, std::isfinite(m) ? std::optional<double>(m) : std::nullopt);
           summary.add("shear_steady_" + key + "_se", std::isfinite(e) ? std::optional<double>(e) : std::nullopt);
         }

@@ -534,6 +534,39 @@ namespace softpack
     prm.leave_subsection();
   }
 
+  void BiaxialParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Biaxial");
+    prm.declare_entry("Inertial number", "0.01", Double(0, max_double),
+                      "Compression/Loading protocol = biaxial compression: the inertial number I of the "
+                      "loading stage (> 0); the top and bottom walls approach at the constant axial strain "
+                      "rate ε̇_yy = I / (D̄ √(ρ/σ₀)) while the side walls hold σ_xx = σ₀ (doc/theory.md, "
+                      "\"Biaxial test\").");
+    prm.declare_entry("Axial strain", "0.1", Double(0, max_double),
+                      "Axial strain ε_yy = 1 − H/H₀ (H the wall distance, H₀ at jamming) at which the test "
+                      "ends, in (0, 1); its second half gives the steady-state means of summary.json.");
+    prm.declare_entry("Strain interval", "0.001", Double(0, max_double),
+                      "Axial strain between two rows of biaxial.csv (> 0; at least one step).");
+    prm.declare_entry("Snapshot strains", "", dealii::Patterns::List(Double(0, max_double)),
+                      "Axial strains (comma-separated, each in (0, Axial strain]) at which the state is "
+                      "written as biaxial_eps_E.h5 with its cell analysis in biaxial_eps_E/ "
+                      "(Analysis/Cell analysis = true); the jammed start is always biaxial_eps_0.h5; "
+                      "empty: no others.");
+    prm.leave_subsection();
+  }
+
+  void BiaxialParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Biaxial");
+    inertial_number = prm.get_double("Inertial number");
+    axial_strain    = prm.get_double("Axial strain");
+    strain_interval = prm.get_double("Strain interval");
+    snapshot_strains.clear();
+    for (const auto &v : dealii::Utilities::split_string_list(prm.get("Snapshot strains")))
+      snapshot_strains.push_back(dealii::Utilities::string_to_double(v));
+    prm.leave_subsection();
+  }
+
   void Parameters::declare_parameters(ParameterHandler &prm)
   {
     prm.declare_entry("Output directory", "output", dealii::Patterns::Anything(),
@@ -554,6 +587,7 @@ namespace softpack
     DampingParameters::declare_parameters(prm);
     CompressionParameters::declare_parameters(prm);
     ShearParameters::declare_parameters(prm);
+    BiaxialParameters::declare_parameters(prm);
     TimeIntegrationParameters::declare_parameters(prm);
     OutputParameters::declare_parameters(prm);
     AnalysisParameters::declare_parameters(prm);
@@ -575,6 +609,7 @@ namespace softpack
     damping.parse_parameters(prm);
     compression.parse_parameters(prm);
     shear.parse_parameters(prm);
+    biaxial.parse_parameters(prm);
     time_integration.parse_parameters(prm);
     output.parse_parameters(prm);
     analysis.parse_parameters(prm);
@@ -666,6 +701,34 @@ namespace softpack
               std::ostringstream s;
               s << file << ": the entry 'Shear/Snapshot strains' holds " << g
                 << ", out of range: each must be in (0, Shear strain = " << shear.shear_strain << "]";
+              throw InputError(s.str());
+            }
+      }
+    if (compression.loading_protocol == "biaxial compression")
+      {
+        // The loading stage: four walls, the side ones under the stress servo.
+        require_positive(biaxial.inertial_number, "Biaxial/Inertial number", file);
+        if (!(biaxial.axial_strain > 0 && biaxial.axial_strain < 1))
+          {
+            std::ostringstream s;
+            s << file << ": the entry 'Biaxial/Axial strain' = " << biaxial.axial_strain
+              << " is out of range: it must be in (0, 1) (ε_yy = 1 - H/H0: 1 closes the walls)";
+            throw InputError(s.str());
+          }
+        require_positive(biaxial.strain_interval, "Biaxial/Strain interval", file);
+        if (domain.boundary != DomainParameters::Boundary::walls)
+          throw InputError(file + ": the entry 'Domain/Boundary' = periodic with 'Compression/Loading protocol' = "
+                           "biaxial compression: the biaxial test moves four walls; allowed here: Boundary = walls");
+        if (compression.wall_control != CompressionParameters::WallControl::stress)
+          throw InputError(file + ": the entry 'Compression/Wall control' = fixed with 'Compression/Loading protocol' "
+                           "= biaxial compression: the side walls hold the confining pressure; allowed here: Wall "
+                           "control = stress");
+        for (const double e : biaxial.snapshot_strains)
+          if (!(e > 0 && e <= biaxial.axial_strain))
+            {
+              std::ostringstream s;
+              s << file << ": the entry 'Biaxial/Snapshot strains' holds " << e
+                << ", out of range: each must be in (0, Axial strain = " << biaxial.axial_strain << "]";
               throw InputError(s.str());
             }
       }

@@ -185,6 +185,21 @@ namespace softpack
     void        parse_parameters(dealii::ParameterHandler &prm);
   };
 
+  /**
+   * @brief The biaxial test between four walls after the isotropic stage (Compression/Loading
+   * protocol = biaxial compression, app/biaxial_compression.cc).
+   */
+  struct BiaxialParameters
+  {
+    double              inertial_number = 0.01;  // I = ε̇_yy D̄ √(ρ/σ₀)
+    double              axial_strain    = 0.1;   // ε_yy = 1 − H/H₀ at which the test ends
+    double              strain_interval = 0.001; // ε_yy between rows of biaxial.csv
+    std::vector<double> snapshot_strains;        // ε_yy at which a snapshot (and its cell analysis) is written
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    void        parse_parameters(dealii::ParameterHandler &prm);
+  };
+
   /** @brief What a run writes and prints. */
   struct OutputParameters
   {
@@ -237,6 +252,7 @@ namespace softpack
     DampingParameters         damping;
     CompressionParameters     compression;
     ShearParameters           shear;
+    BiaxialParameters         biaxial;
     TimeIntegrationParameters time_integration;
     OutputParameters          output;
     AnalysisParameters        analysis;
