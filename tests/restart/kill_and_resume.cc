@@ -174,8 +174,9 @@ int main(int argc, char **argv)
          !summary.empty() && summary == summary_without_timing("uninterrupted/summary.json"));
   report("time_series.csv identical",
          read("interrupted/time_series.csv") == read("uninterrupted/time_series.csv"));
-  if (fs::exists("uninterrupted/shear.csv")) // a simple shear's own time series
-    report("shear.csv identical", read("interrupted/shear.csv") == read("uninterrupted/shear.csv"));
+  for (const std::string own : {"shear.csv", "biaxial.csv"}) // a loading protocol's own time series
+    if (fs::exists("uninterrupted/" + own))
+      report(own + " identical", read("interrupted/" + own) == read("uninterrupted/" + own));
   report("particles.pvd identical apart from its date",
          without_dates("interrupted/particles.pvd") == without_dates("uninterrupted/particles.pvd"));
   const std::string exporting = std::string(SOFTPACK_BINARY) + " export ";
