@@ -5,7 +5,8 @@
 // `biaxial compression` (I = 0.001 to eps_yy = 0.1). Stage 1 of the biaxial run must end in the
 // isotropic run's final state, bit for bit; in stage 2 the side walls hold sigma_xx = sigma0 (its
 // mean within the servo's dead band), the axial strain reaches its target, q/p is positive, and
-// biaxial.csv's columns agree with one another and with the walls of final.h5.
+// biaxial.csv's columns agree with one another and with the walls of final.h5. Last a small
+// mixture, loaded the same way.
 #include <softpack/dynamics/integrating_servo.h>
 #include <softpack/io/snapshot.h>
 
@@ -188,5 +189,34 @@ int main()
   const Snapshot half = read_snapshot("biaxial/biaxial_eps_0.05.h5");
   check("the snapshot at eps_yy = 0.05: H / H0", half.domain.height() / start.domain.height(), 0.95, 1e-5);
   check("summary: jammed keeps SPEC §2's meaning (a loaded state is not)", json_value(summary, "jammed"), 0, 0);
+
+  // A mixture is loaded the same way: 30 bodies, 9 soft, at I = 0.01 to eps_yy = 0.02.
+  std::printf("# 30 bodies, 9 of them soft, jammed at 1 MPa, then loaded axially at I = 0.01 to eps_yy = 0.02\n");
+  std::ofstream("mixture.prm") << "include " << SOURCE_DIR << "/../../prm/biaxial_test.prm\n"
+                               << "set Output directory = mixture\n"
+                               << "subsection Particles\n set Number of particles = 30\n set Soft fraction = 0.3\nend\n"
+                               << "subsection Biaxial\n set Inertial number = 0.01\n set Axial strain = 0.02\n"
+                               << " set Snapshot strains =\nend\n"
+                               << "subsection Analysis\n set Cell analysis = false\nend\n"
+                               << "subsection Output\n set Testing = true\nend\n";
+  const int mixed = run_softpack("run mixture.prm", log);
+  std::printf("%s", log.c_str());
+  check("softpack run (a mixture) exits with 0", mixed, 0, 0);
+  if (mixed != 0)
+    return softpack_tests::report();
+  const std::string ms = "mixture/summary.json";
+  check("  soft bodies in it", json_value(ms, "n_soft"), 9, 0);
+  check("  axial strain reached", json_value(ms, "biaxial_axial_strain_reached"), 0.02, 1e-5);
+  const double mm = json_value(ms, "biaxial_mean_stress_xx_over_sigma0");
+  std::printf("  mean sigma_xx / sigma0 over the loading %.4f +- %.4f, peak q/p %.4f\n", mm,
+              json_value(ms, "biaxial_mean_stress_xx_over_sigma0_se"), json_value(ms, "biaxial_peak_q_over_p"));
+  check_below("  |mean sigma_xx / sigma0 - 1|", std::abs(mm - 1), 0.05);
+  check("  steady q/p positive", json_value(ms, "biaxial_steady_q_over_p") > 0, 1, 0);
+  const auto mc = read_csv("mixture/biaxial.csv", header);
+  const auto o  = std::find(header.begin(), header.end(), "mean_sphericity");
+  check("  biaxial.csv has the column mean_sphericity", o != header.end(), 1, 0);
+  if (o != header.end())
+    check("  the last row's mean sphericity: final.h5's (summary.json)", mc[o - header.begin()].back(),
+          json_value(ms, "mean_sphericity"), 1e-9);
   return softpack_tests::report();
 }
