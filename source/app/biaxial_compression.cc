@@ -179,11 +179,11 @@ namespace softpack
                               S,
                               r.jamming().kinetic_energy_per_particle,
                               s.rate_x};
-      if (rows.columns().size() > row.size())
+      if (rows.columns().size() > row.size()) // Ō of the soft bodies
         {
-          const auto  measures = solver.soft_measures();
-          double      o        = 0;
-          for (const double v : measures->sphericities)
+          const auto measures = solver.soft_measures();
+          double     o        = measures && !measures->sphericities.empty() ? 0 : NAN;
+          for (const double v : measures ? measures->sphericities : std::vector<double>())
             o += v / measures->sphericities.size();
           row.push_back(o);
         }
