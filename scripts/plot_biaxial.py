@@ -11,21 +11,16 @@ contracted state marked) and the rattler-free z against the axial strain eps_yy.
 """
 import json
 import math
+import os
 import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
-import numpy as np
 
-
-def columns(path):
-    with open(path) as f:
-        header = f.readline().strip().split(",")
-        rows = [[float(v) for v in line.split(",")] for line in f if line.strip()]
-    data = np.array(rows) if rows else np.zeros((0, len(header)))
-    return {name: data[:, k] for k, name in enumerate(header)}
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_shear import columns  # noqa: E402,F401  (a CSV as named columns; plot_biaxial_study imports it from here)
 
 
 def label_of(summary):

@@ -9,8 +9,6 @@ z, n and S, S of the jammed state before the shear, and the number of seeds) and
 against kappa, error bars the standard error over the seeds; (d) S against gamma, each run a thin
 line, the seeds' mean per kappa a thick one). Runs still missing are listed, not guessed.
 """
-import glob
-import json
 import math
 import os
 import sys
@@ -23,6 +21,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from plot_shear import columns as curves  # noqa: E402  (shear.csv as named columns)
+from seed_means import mean_se, runs_by_soft_fraction  # noqa: E402
 
 study = sys.argv[1] if len(sys.argv) > 1 else "doc/study/shear"
 measures = [("mu_eff", "shear_steady_mu_eff"), ("sigma_n/sigma0", "shear_steady_normal_stress_over_sigma0"),
@@ -30,30 +29,13 @@ measures = [("mu_eff", "shear_steady_mu_eff"), ("sigma_n/sigma0", "shear_steady_
             ("S", "shear_steady_coaxiality_S"), ("S at gamma = 0 (jammed)", "S_jammed")]
 
 
-def mean_se(v):
-    v = [x for x in v if x is not None and math.isfinite(x)]
-    if not v:
-        return float("nan"), float("nan"), 0
-    m = sum(v) / len(v)
-    se = math.sqrt(sum((x - m) ** 2 for x in v) / (len(v) - 1) / len(v)) if len(v) > 1 else float("nan")
-    return m, se, len(v)
 
 
-runs = {}
-missing = []
-for d in sorted(glob.glob(os.path.join(study, "runs", "*", "*"))):
-    s = os.path.join(d, "summary.json")
-    if not os.path.exists(s):
-        missing.append(os.path.relpath(d, study))
-        continue
-    summ = json.load(open(s))
-    kappa = summ.get("soft_fraction", None)
-    if kappa is None:  # the run directory names the value
-        kappa = float(os.path.basename(d).split("=")[1])
-    # S of the jammed state the shear starts from: shear.csv's first row (gamma = 0).
-    start = curves(os.path.join(d, "shear.csv"))["coaxiality_S"]
-    summ["S_jammed"] = float(start[0]) if len(start) else float("nan")
-    runs.setdefault(kappa, []).append((d, summ))
+runs, missing = runs_by_soft_fraction(study)
+for kappa in runs:
+    for d, summ in runs[kappa]:
+        start = curves(os.path.join(d, "shear.csv"))["coaxiality_S"]  # the first row: the jammed state
+        summ["S_jammed"] = float(start[0]) if len(start) else float("nan")
 if not runs:
     sys.exit(f"plot_shear_study.py: no finished run under {study}/runs")
 

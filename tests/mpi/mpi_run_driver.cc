@@ -134,13 +134,17 @@ namespace
     return same;
   }
 
-  int run(const std::vector<std::string> &args, std::string &out)
+  // Starts @p args with its output into @p log (in a session of its own with @p new_session, so
+  // that it and all it starts can be killed together); returns its pid.
+  pid_t start(const std::vector<std::string> &args, const char *log, const bool new_session = false)
   {
     std::cout.flush();
     const pid_t pid = fork();
     if (pid == 0)
       {
-        if (!std::freopen("command.log", "w", stdout) || !std::freopen("command.log", "a", stderr))
+        if (new_session)
+          setsid();
+        if (!std::freopen(log, "w", stdout) || !std::freopen(log, "a", stderr))
           _exit(127);
         std::vector<char *> argv;
         for (const auto &a : args)
@@ -149,7 +153,13 @@ namespace
         execv(argv[0], argv.data());
         _exit(127);
       }
-    int status = 0;
+    return pid;
+  }
+
+  int run(const std::vector<std::string> &args, std::string &out)
+  {
+    const pid_t pid    = start(args, "command.log");
+    int         status = 0;
     waitpid(pid, &status, 0);
     out = read("command.log");
     std::ofstream("mpirun.log", std::ios::app) << out;
@@ -266,21 +276,7 @@ namespace
     fs::remove_all(serial);
     fs::rename(root, serial);
 
-    std::cout.flush();
-    const std::vector<std::string> args = on_ranks(2, {SOFTPACK_BINARY, "run", prm});
-    const pid_t                    pid  = fork();
-    if (pid == 0)
-      {
-        setsid();
-        if (!std::freopen("killed.log", "w", stdout) || !std::freopen("killed.log", "a", stderr))
-          _exit(127);
-        std::vector<char *> argv;
-        for (const auto &a : args)
-          argv.push_back(const_cast<char *>(a.c_str()));
-        argv.push_back(nullptr);
-        execv(argv[0], argv.data());
-        _exit(127);
-      }
+    const pid_t pid = start(on_ranks(2, {SOFTPACK_BINARY, "run", prm}), "killed.log", true);
     const fs::path checkpoint = root / "checkpoint.h5";
     while (!fs::exists(checkpoint) && waitpid(pid, nullptr, WNOHANG) == 0)
       usleep(2000);
