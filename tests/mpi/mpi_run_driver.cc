@@ -231,7 +231,7 @@ namespace
     for (const int k : {0, 1})
       {
         for (std::size_t i = 0; i < gas[k].size(); ++i)
-          sets[k].push_back({gas[k].x[i], gas[k].y[i], gas[k].radius[i], gas[k].mass[i], double(gas[k].soft[i])});
+          sets[k].push_back({{gas[k].x[i], gas[k].y[i], gas[k].radius[i], gas[k].mass[i], double(gas[k].soft[i])}});
       }
     const bool by_x = std::is_sorted(gas[1].x.begin(), gas[1].x.end()) && !std::is_sorted(gas[0].x.begin(), gas[0].x.end());
     std::sort(sets[0].begin(), sets[0].end());
