@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Periodic hard-disc packings, softpack against LAMMPS, within the scatter of realisations (issue 15 item 4).
 
-N = 1000 hard discs in a periodic cell (no walls, SPEC §9), compressed from a gas at phi = 0.35 to the
+N hard discs (--n, default 1000) in a periodic cell (no walls, SPEC §9), compressed from a gas at phi = 0.35 to the
 jammed state at sigma0 = 1 MPa (SPEC §2), friction MU, seeds 1..SEEDS (default 6) on each side:
   softpack  prm/periodic_hard_discs.prm (kn = 1e10, kt/kn = 0.9), one thread, no cell analysis,
             Time integration/Safety factor = 0.2 (LAMMPS' dtfac: the same time step, README item 6);
@@ -16,9 +16,9 @@ one realisation, and softpack - LAMMPS ± its standard error (Welch) with t = di
 --walled-gas DIR also tabulates LAMMPS runs already made elsewhere from gen_gas.py's walled gas
 (centres a radius from the faces; DIR/out_p_mu{MU}_s{SEED}/packing.json, read only) as `lammps-wgas`.
 
-Writes bench/results/periodic_lammps_compare.{csv,md}. Resumable: finished runs are skipped; a run whose
+Writes bench/results/periodic_lammps_compare.{csv,md} (with --n other than 1000: ..._N<n>.{csv,md}). Resumable: finished runs are skipped; a run whose
 directory is gone keeps its committed row. Usage:
-  bench/periodic_lammps_compare.py [--mus 0.01,0.1,0.5,10] [--seeds 6] [--runs 2] [--report]
+  bench/periodic_lammps_compare.py [--n 1000] [--mus 0.01,0.1,0.5,10] [--seeds 6] [--runs 2] [--report]
       [--softpack build/softpack] [--lmp /usr/bin/lmp] [--walled-gas /tmp/lmp_p]
 """
 import argparse
@@ -37,6 +37,7 @@ import seed_runs  # noqa: E402
 root = seed_runs.ROOT
 L = os.path.join(root, "bench", "lammps")
 ap = argparse.ArgumentParser()
+ap.add_argument("--n", type=int, default=1000, help="discs per packing (N = 1000 keeps the original file names)")
 ap.add_argument("--mus", default="0.01,0.1,0.5,10")
 ap.add_argument("--seeds", type=int, default=6)
 ap.add_argument("--runs", type=int, default=2)
@@ -48,7 +49,8 @@ ap.add_argument("--walled-gas", default="", help="directory of walled-gas LAMMPS
 args = ap.parse_args()
 
 work = os.path.join(root, "bench", "results", "tmp", "periodic_lammps")
-csv_path = os.path.join(root, "bench", "results", "periodic_lammps_compare.csv")
+suffix = "" if args.n == 1000 else f"_N{args.n}"
+csv_path = os.path.join(root, "bench", "results", f"periodic_lammps_compare{suffix}.csv")
 key_cols = ["code", "mu", "seed"]
 measures = ["phi", "z", "eta"]
 mus = [float(m) for m in args.mus.split(",")]
@@ -56,15 +58,15 @@ seeds = range(1, args.seeds + 1)
 
 
 def sp_dir(mu, seed):
-    return os.path.join(work, f"softpack_N1000_mu{mu:g}_seed{seed}")
+    return os.path.join(work, f"softpack_N{args.n}_mu{mu:g}_seed{seed}")
 
 
 def lmp_dir(mu, seed):
-    return os.path.join(work, f"lammps_N1000_mu{mu:g}_seed{seed}")
+    return os.path.join(work, f"lammps_N{args.n}_mu{mu:g}_seed{seed}")
 
 
 def gas_data(seed):
-    return os.path.join(work, f"gas_periodic_seed{seed}.data")
+    return os.path.join(work, f"gas_periodic{suffix}_seed{seed}.data")
 
 
 def sp_finished(d):
@@ -80,8 +82,8 @@ def make_gas(seed):
     data = gas_data(seed)
     if os.path.exists(data):
         return
-    g = os.path.join(work, f"gas_periodic_seed{seed}")
-    subprocess.run([sys.executable, os.path.join(L, "gen_gas.py"), g, "--n", "1000", "--seed", str(seed),
+    g = os.path.join(work, f"gas_periodic{suffix}_seed{seed}")
+    subprocess.run([sys.executable, os.path.join(L, "gen_gas.py"), g, "--n", str(args.n), "--seed", str(seed),
                     "--periodic"], check=True, stdout=subprocess.DEVNULL)
     subprocess.run([sys.executable, os.path.join(L, "csv_to_data.py"), os.path.join(g, "particles.csv"),
                     os.path.join(g, "summary.json"), data], check=True, stdout=subprocess.DEVNULL)
@@ -95,7 +97,8 @@ def run(job):
         if sp_finished(d):
             return job, 0.0
         prm = (f"include {root}/prm/periodic_hard_discs.prm\nset Output directory = {{OUTPUT}}\n"
-               f"set Number of threads = 1\nsubsection Particles\n  set Seed = {seed}\nend\n"
+               f"set Number of threads = 1\nsubsection Particles\n  set Seed = {seed}\n"
+               f"  set Number of particles = {args.n}\nend\n"
                f"subsection Contact\n  set Friction coefficient = {mu:g}\nend\n"
                f"subsection Time integration\n  set Safety factor = 0.2\nend\n"
                f"subsection Analysis\n  set Cell analysis = false\nend\n")
@@ -162,7 +165,7 @@ seed_runs.write_csv(csv_path, ["code", "mu", "seed", "jammed", "steps"] + measur
 
 
 codes = ["softpack", "lammps", "lammps-wgas"]
-lines = [f"N = 1000 hard discs in a periodic cell, jammed at sigma0 = 1 MPa, one thread per run. Per mu, measure "
+lines = [f"N = {args.n} hard discs in a periodic cell, jammed at sigma0 = 1 MPa, one thread per run. Per mu, measure "
          f"and code: seeds (jammed runs only), mean ± standard error over them, the standard deviation of one "
          f"realisation (sd), and softpack − LAMMPS ± its standard error with t = diff/se (Welch). "
          f"`lammps`: gen_gas.py --periodic gas; `lammps-wgas`: gen_gas.py's walled gas (centres a radius from "
@@ -203,6 +206,6 @@ lines += ["", "All μ at once, softpack against each: χ² = Σ t² over the μ 
           "| code | measure | k | χ² |", "|---|---|---|---|"]
 for (c, name), ts in tsq.items():
     lines.append(f"| {c} | {name} | {len(ts)} | {sum(t * t for t in ts):.1f} |")
-with open(os.path.join(root, "bench", "results", "periodic_lammps_compare.md"), "w") as f:
+with open(os.path.join(root, "bench", "results", f"periodic_lammps_compare{suffix}.md"), "w") as f:
     f.write("\n".join(lines) + "\n")
 print("\n".join(lines))
