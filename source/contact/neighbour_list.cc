@@ -139,11 +139,8 @@ namespace softpack
     ++builds;
   }
 
-  void NeighbourList::periodic_candidates(const DiscSystem &discs, std::vector<std::uint32_t> &new_first,
-                                          std::vector<std::uint32_t> &new_second) const
+  void NeighbourList::check_periodic_width(const PeriodicCell &cell, const double cutoff)
   {
-    const PeriodicCell &cell = *periodic;
-    const std::size_t   n    = discs.size();
     // The minimum image is the only image within the cutoff only if the cell is twice as wide.
     if (std::min(cell.width_a(), cell.width_b()) < 2 * cutoff)
       {
@@ -153,6 +150,14 @@ namespace softpack
           << " (the largest diameter plus the skin): use more particles or a smaller Neighbour skin";
         throw InputError(s.str());
       }
+  }
+
+  void NeighbourList::periodic_candidates(const DiscSystem &discs, std::vector<std::uint32_t> &new_first,
+                                          std::vector<std::uint32_t> &new_second) const
+  {
+    const PeriodicCell &cell = *periodic;
+    const std::size_t   n    = discs.size();
+    check_periodic_width(cell, cutoff);
 
     // A cell list in fractional coordinates, wrapped across the faces: n_a × n_b bins at least
     // a cutoff wide; with fewer than three along an axis, the 3 × 3 stencil is made distinct.

@@ -1,8 +1,10 @@
-// The hard-disc DEM on MPI ranks (parallel/distributed_dem_solver.h). What makes it the serial
-// solver's bits: the local discs in global id order (the same pairs, the same per-disc order of
-// the force sums), the serial rebuild test over a global maximum, and the global sums formed
-// in the serial order of additions (chunks of 512): a chunk one rank holds whole from its sums,
-// one that straddles ranks from its per-disc and per-pair terms.
+// The hard-disc DEM on MPI ranks (parallel/distributed_dem_solver.h), between walls or in a
+// periodic cell. What makes it the serial solver's bits: the local discs in global id order (the
+// same pairs, the same per-disc order of the force sums), each pair's difference from the same
+// two coordinates (in a periodic cell its minimum image, ghosts unshifted), the serial rebuild
+// test over a global maximum, and the global sums formed in the serial order of additions
+// (chunks of 512): a chunk one rank holds whole from its sums, one that straddles ranks from its
+// per-disc and per-pair terms.
 #include <softpack/base/input_error.h>
 #include <softpack/base/state_archive.h>
 #include <softpack/contact/disc_pair_loop.h>
@@ -147,15 +149,21 @@ namespace softpack
     }
 
     // The distributed solver's seam in the pair loop (disc_pair_loop.h): each pair's terms of
-    // the affine stiffness sums, by local pair.
-    struct StiffnessTerms
+    // the affine stiffness sums and (periodic) of the contact stress, @p width numbers a local pair.
+    struct PairTerms
     {
       static constexpr bool wanted = true;
-      double *              xx, *yy;
+      double *              at;
+      std::size_t           width;
       void                  stiffness(const std::size_t p, const double k_xx, const double k_yy) const
       {
-        xx[p] = k_xx;
-        yy[p] = k_yy;
+        at[width * p]     = k_xx;
+        at[width * p + 1] = k_yy;
+      }
+      void stress(const std::size_t p, const double s_xx, const double s_yy, const double s_xy, const double s_yx) const
+      {
+        double *t = at + width * p + 2;
+        t[0] = s_xx, t[1] = s_yy, t[2] = s_xy, t[3] = s_yx;
       }
     };
 
@@ -205,6 +213,32 @@ namespace softpack
     pair_law = std::move(disc_law);
   }
 
+  void DistributedDemSolver::set_periodic_cell(const PeriodicCell &c)
+  {
+    if (!c.rectangular() || c.shear_rate() != 0)
+      throw InputError("a tilted or sheared periodic cell on several MPI ranks: only a rectangular cell "
+                       "under compression is cut into strips; allowed: a rectangle (or run it without mpirun)");
+    cell     = c;
+    periodic = true;
+    list.set_periodic(&cell);
+    domain = cell.bounding_box();
+  }
+
+  void DistributedDemSolver::wrap_owned()
+  {
+    // DemSolver::wrap_into_cell for the own discs (their ghosts get the wrapped positions).
+    for (const auto k : owned)
+      {
+        const double x = local.x[k], y = local.y[k];
+        cell.wrap(local.x[k], local.y[k]);
+        if (local.x[k] != x || local.y[k] != y)
+          {
+            x_ref[k] += local.x[k] - x;
+            y_ref[k] += local.y[k] - y;
+          }
+      }
+  }
+
   unsigned int DistributedDemSolver::owner_of(const double x) const
   {
     unsigned int o = 0;
@@ -245,7 +279,11 @@ namespace softpack
   void DistributedDemSolver::rebuild_from_global(const std::vector<double> *springs)
   {
     // The strips: fractions of the box width with N/K disc centres each, from the whole packing
-    // (the same on every rank); then each rank starts with the discs of its strip.
+    // (the same on every rank, wrapped into a periodic cell first, as DemSolver::initialise does);
+    // then each rank starts with the discs of its strip.
+    if (periodic)
+      for (std::size_t i = 0; i < n_global; ++i)
+        cell.wrap(global.x[i], global.y[i]);
     std::vector<double> xs(global.x);
     std::sort(xs.begin(), xs.end());
     strip_fraction.assign(n_ranks + 1, 0.0);
@@ -302,14 +340,21 @@ namespace softpack
                 table.end());
 
     // 2. Each own disc to its owner now, and as a ghost to every rank whose strip it may neighbour
-    // (centre within the largest pair distance of the strip, with a margin for round-off).
+    // (centre within the largest pair distance of the strip, with a margin for round-off; in a
+    // periodic cell also across the x face, one cell width away: the first and the last strips
+    // are neighbours).
     const double h = 1.01 * cutoff;
     auto edge = [&](const unsigned int k) {
+      if (periodic && (k == 0 || k == n_ranks))
+        return k == 0 ? domain.x_min : domain.x_max;
       return k == 0 ? -std::numeric_limits<double>::infinity() :
              k == n_ranks ? std::numeric_limits<double>::infinity() :
                             domain.x_min + strip_fraction[k] * domain.width();
     };
-    auto needs = [&](const unsigned int s, const double x) { return x > edge(s) - h && x < edge(s + 1) + h; };
+    auto near = [&](const unsigned int s, const double x) { return x > edge(s) - h && x < edge(s + 1) + h; };
+    auto needs = [&](const unsigned int s, const double x) {
+      return near(s, x) || (periodic && (near(s, x - cell.a_x()) || near(s, x + cell.a_x())));
+    };
     std::vector<std::vector<double>> out(n_ranks);
     for (const auto k : owned)
       {
@@ -352,6 +397,8 @@ namespace softpack
     list.first.clear();
     list.second.clear();
     list.history.clear();
+    if (periodic) // the serial list's check, with the whole packing's cutoff
+      NeighbourList::check_periodic_width(cell, cutoff);
     list.build(local, domain, skin);
     {
       std::size_t kept = 0;
@@ -536,7 +583,13 @@ namespace softpack
       {
         const AffineStep affine(domain, rate_x, rate_y, dt);
         affine.apply(local.x, local.y, owned);
-        affine.apply(domain);
+        if (periodic) // DemSolver::apply: the cell is strained, the domain is its bounding box
+          {
+            cell.scale(affine.sx, affine.sy, affine.cx, affine.cy);
+            domain = cell.bounding_box();
+          }
+        else
+          affine.apply(domain);
         // NeighbourList::apply_affine on the reference positions, and its strain measure.
         for (const auto k : owned)
           {
@@ -545,6 +598,8 @@ namespace softpack
           }
         affine_strain += std::max(std::abs(1 - affine.sx), std::abs(1 - affine.sy));
       }
+    if (periodic)
+      wrap_owned();
     // NeighbourList::needs_rebuild over every disc: the largest displacement is a global maximum.
     double max_d2 = 0;
     for (const auto k : owned)
@@ -567,31 +622,43 @@ namespace softpack
   {
     const AffineStep affine = AffineStep::scaling(domain, scale);
     affine.apply(local.x, local.y, owned);
-    affine.apply(domain);
+    if (periodic)
+      {
+        cell.scale(affine.sx, affine.sy, affine.cx, affine.cy);
+        domain = cell.bounding_box();
+        wrap_owned();
+      }
+    else
+      affine.apply(domain);
     rebuild();
     compute_forces();
   }
 
   void DistributedDemSolver::compute_forces()
   {
-    // The law's pair loop, writing each pair's stiffness terms beside its forces (no second pass).
-    DiscPairForces pairs{pair_fx, pair_fy, pair_tq_first, pair_tq_second, {}, {}};
-    pair_kxx.resize(list.n_pairs());
-    pair_kyy.resize(list.n_pairs());
-    const StiffnessTerms sink{pair_kxx.data(), pair_kyy.data()};
-    if (hertz_law)
+    // The law's pair loop, writing each pair's terms of the sums beside its forces (no second pass).
+    DiscPairForces    pairs{pair_fx, pair_fy, pair_tq_first, pair_tq_second, {}, {}};
+    const std::size_t width = pair_width();
+    pair_term.resize(list.n_pairs() * width);
+    const PairTerms sink{pair_term.data(), width};
+    if (periodic && hertz_law)
+      disc_pair_loop_in<HertzMindlinDiscLaw, true, false>(*hertz_law, local, list, dt, pairs, sink);
+    else if (periodic)
+      disc_pair_loop_in<HookeanDiscLaw, true, false>(*hookean_law, local, list, dt, pairs, sink);
+    else if (hertz_law)
       disc_pair_loop_in<HertzMindlinDiscLaw, false, false>(*hertz_law, local, list, dt, pairs, sink);
     else
       disc_pair_loop_in<HookeanDiscLaw, false, false>(*hookean_law, local, list, dt, pairs, sink);
 
-    // Each own disc as DemSolver::compute_forces gathers it. Its wall terms: into the partial sum
-    // of its chunk if the chunk is this rank's, else a record for the others.
+    // Each own disc as DemSolver::compute_forces gathers it. Its wall terms (walls only): into
+    // the partial sum of its chunk if the chunk is this rank's, else a record for the others.
     const double k_n    = law.normal_stiffness;
     const double c_wall = 2 * law.damping_ratio * std::sqrt(k_n);
     wall_partials.assign(disc_chunk_owner.size(), {});
     pair_partials.assign(pair_chunk_owner.size(), {});
-    // [number of wall records, of pair records; wall records (10 numbers), pair records (3);
-    // the sums of this rank's disc chunks (6), of its pair chunks (2), in chunk order]
+    // [number of wall records, of pair records; wall records (10 numbers), pair records (1 +
+    // width); the sums of this rank's disc chunks (6, walls only), of its pair chunks (width), in
+    // chunk order]
     terms.assign(2, 0.0);
     for (const auto i : owned)
       {
@@ -607,10 +674,13 @@ namespace softpack
           f_w[w] = f, l_w[w] = l;
           return f;
         };
-        fx += wall(0, r - (local.x[i] - domain.x_min), local.vx[i], local.x[i] - domain.x_min);
-        fx -= wall(1, r - (domain.x_max - local.x[i]), -local.vx[i], domain.x_max - local.x[i]);
-        fy += wall(2, r - (local.y[i] - domain.y_min), local.vy[i], local.y[i] - domain.y_min);
-        fy -= wall(3, r - (domain.y_max - local.y[i]), -local.vy[i], domain.y_max - local.y[i]);
+        if (!periodic)
+          {
+            fx += wall(0, r - (local.x[i] - domain.x_min), local.vx[i], local.x[i] - domain.x_min);
+            fx -= wall(1, r - (domain.x_max - local.x[i]), -local.vx[i], domain.x_max - local.x[i]);
+            fy += wall(2, r - (local.y[i] - domain.y_min), local.vy[i], local.y[i] - domain.y_min);
+            fy -= wall(3, r - (domain.y_max - local.y[i]), -local.vy[i], domain.y_max - local.y[i]);
+          }
         local.fx[i]     = fx - alpha * local.mass[i] * local.vx[i];
         local.fy[i]     = fy - alpha * local.mass[i] * local.vy[i];
         local.torque[i] = tq;
@@ -635,48 +705,59 @@ namespace softpack
             ++terms[0];
           }
       }
-    // The stiffness terms of the pairs whose first disc is own, in global pair order: summed in
-    // this rank's chunks (a pair out of contact adds +0, which leaves a sum ≥ 0 as it is), else a
-    // record of each pair in contact.
-    // Two passes, so that the first keeps its chunk's sums in registers (no call in its loop).
+    // The terms of the pairs whose first disc is own, in global pair order: summed in this rank's
+    // chunks (a pair out of contact adds zeros, which leave every sum as it is: the serial loop
+    // skips it), else a record of each pair with a term that is not zero.
     const bool whole_chunks = std::count(pair_chunk_owner.begin(), pair_chunk_owner.end(), int(rank)) > 0;
     const bool split_chunks = std::count(pair_chunk_owner.begin(), pair_chunk_owner.end(), -1) > 0;
     if (whole_chunks)
       {
-        std::size_t chunk = 0;
-        double      kxx = 0, kyy = 0;
-        for (std::size_t p = 0; p < list.n_pairs(); ++p)
-          {
-            if (!is_owned[list.first[p]])
-              continue;
-            const std::size_t c = global_pair_index[p] / chunk_size;
-            if (pair_chunk_owner[c] != int(rank))
-              continue;
-            if (c != chunk) // (a chunk not this rank's may get zeros here: it is not read)
-              {
-                pair_partials[chunk] = {{kxx, kyy}};
-                kxx = kyy = 0;
-                chunk     = c;
-              }
-            kxx += pair_kxx[p];
-            kyy += pair_kyy[p];
-          }
-        pair_partials[chunk] = {{kxx, kyy}};
+        // The width a compile-time constant, so that the chunk's sums stay in registers.
+        auto sum_own_chunks = [&](auto w) {
+          constexpr std::size_t W     = decltype(w)::value;
+          std::size_t           chunk = 0;
+          std::array<double, W> sum{};
+          for (std::size_t p = 0; p < list.n_pairs(); ++p)
+            {
+              if (!is_owned[list.first[p]])
+                continue;
+              const std::size_t c = global_pair_index[p] / chunk_size;
+              if (pair_chunk_owner[c] != int(rank))
+                continue;
+              if (c != chunk) // (a chunk not this rank's may get zeros here: it is not read)
+                {
+                  std::copy(sum.begin(), sum.end(), pair_partials[chunk].begin());
+                  sum   = {};
+                  chunk = c;
+                }
+              for (std::size_t k = 0; k < W; ++k)
+                sum[k] += pair_term[W * p + k];
+            }
+          std::copy(sum.begin(), sum.end(), pair_partials[chunk].begin());
+        };
+        if (periodic)
+          sum_own_chunks(std::integral_constant<std::size_t, 6>{});
+        else
+          sum_own_chunks(std::integral_constant<std::size_t, 2>{});
       }
     if (split_chunks)
       for (std::size_t p = 0; p < list.n_pairs(); ++p)
-        if (is_owned[list.first[p]] && pair_chunk_owner[global_pair_index[p] / chunk_size] < 0 &&
-            (pair_kxx[p] != 0 || pair_kyy[p] != 0))
+        if (is_owned[list.first[p]] && pair_chunk_owner[global_pair_index[p] / chunk_size] < 0)
           {
-            terms.insert(terms.end(), {double(global_pair_index[p]), pair_kxx[p], pair_kyy[p]});
+            const double *t = &pair_term[width * p];
+            if (std::all_of(t, t + width, [](const double v) { return v == 0; }))
+              continue;
+            terms.push_back(double(global_pair_index[p]));
+            terms.insert(terms.end(), t, t + width);
             ++terms[1];
           }
-    for (std::size_t c = 0; c < disc_chunk_owner.size(); ++c)
-      if (disc_chunk_owner[c] == int(rank))
-        terms.insert(terms.end(), wall_partials[c].begin(), wall_partials[c].end());
+    if (!periodic)
+      for (std::size_t c = 0; c < disc_chunk_owner.size(); ++c)
+        if (disc_chunk_owner[c] == int(rank))
+          terms.insert(terms.end(), wall_partials[c].begin(), wall_partials[c].end());
     for (std::size_t c = 0; c < pair_chunk_owner.size(); ++c)
       if (pair_chunk_owner[c] == int(rank))
-        terms.insert(terms.end(), pair_partials[c].begin(), pair_partials[c].end());
+        terms.insert(terms.end(), pair_partials[c].begin(), pair_partials[c].begin() + width);
 
     // The sums over all discs and pairs, in the serial order: chunk by chunk, each chunk's sum
     // from its owner's partial, or from the records of the ranks it straddles, merged by id.
@@ -688,69 +769,79 @@ namespace softpack
         const double *at = begin + 2;
         wall_runs.push_back({{at, at + 10 * std::size_t(begin[0])}});
         at = wall_runs.back()[1];
-        pair_runs.push_back({{at, at + 3 * std::size_t(begin[1])}});
+        pair_runs.push_back({{at, at + (1 + width) * std::size_t(begin[1])}});
         partial_at.push_back(pair_runs.back()[1]);
       }
     const std::vector<const double *> wall_terms = merge_runs(wall_runs, 10);
-    const std::vector<const double *> pair_terms = merge_runs(pair_runs, 3);
+    const std::vector<const double *> pair_terms = merge_runs(pair_runs, 1 + width);
 
     std::array<double, 6> walls{};
-    for (std::size_t c = 0, next = 0; c < disc_chunk_owner.size(); ++c)
-      {
-        std::array<double, 6> w{};
-        if (const int o = disc_chunk_owner[c]; o >= 0)
-          {
-            std::copy(partial_at[o], partial_at[o] + 6, w.begin());
-            partial_at[o] += 6;
-          }
-        else
-          for (; next < wall_terms.size() && std::size_t(wall_terms[next][0]) / chunk_size == c; ++next)
+    if (!periodic) // (in a periodic cell no disc has a wall term: the sums stay 0, as DemSolver's)
+      for (std::size_t c = 0, next = 0; c < disc_chunk_owner.size(); ++c)
+        {
+          std::array<double, 6> w{};
+          if (const int o = disc_chunk_owner[c]; o >= 0)
             {
-              const double *t    = wall_terms[next];
-              const int     mask = int(t[1]);
-              for (int side = 0; side < 4; ++side)
-                if (mask & (1 << side))
-                  {
-                    w[side] += t[2 + side];
-                    w[4 + side / 2] += t[6 + side] * t[6 + side];
-                  }
+              std::copy(partial_at[o], partial_at[o] + 6, w.begin());
+              partial_at[o] += 6;
             }
-        for (unsigned int k = 0; k < 6; ++k)
-          walls[k] += w[k];
-      }
+          else
+            for (; next < wall_terms.size() && std::size_t(wall_terms[next][0]) / chunk_size == c; ++next)
+              {
+                const double *t    = wall_terms[next];
+                const int     mask = int(t[1]);
+                for (int side = 0; side < 4; ++side)
+                  if (mask & (1 << side))
+                    {
+                      w[side] += t[2 + side];
+                      w[4 + side / 2] += t[6 + side] * t[6 + side];
+                    }
+              }
+          for (unsigned int k = 0; k < 6; ++k)
+            walls[k] += w[k];
+        }
     for (unsigned int k = 0; k < 4; ++k)
       wall_force[k] = walls[k];
 
+    // The stiffness after the walls' (as DemSolver adds them), the stress from 0.
     std::array<double, 2> ks{{walls[4], walls[5]}};
+    std::array<double, 4> stress{};
     for (std::size_t c = 0, next = 0; c < pair_chunk_owner.size(); ++c)
       {
-        double kxx = 0, kyy = 0;
+        std::array<double, 6> sum{};
         if (const int o = pair_chunk_owner[c]; o >= 0)
           {
-            kxx = partial_at[o][0], kyy = partial_at[o][1];
-            partial_at[o] += 2;
+            std::copy(partial_at[o], partial_at[o] + width, sum.begin());
+            partial_at[o] += width;
           }
         else
           for (; next < pair_terms.size() && std::size_t(pair_terms[next][0]) / chunk_size == c; ++next)
-            {
-              kxx += pair_terms[next][1];
-              kyy += pair_terms[next][2];
-            }
-        ks[0] += kxx;
-        ks[1] += kyy;
+            for (std::size_t k = 0; k < width; ++k)
+              sum[k] += pair_terms[next][1 + k];
+        ks[0] += sum[0];
+        ks[1] += sum[1];
+        if (periodic)
+          for (unsigned int k = 0; k < 4; ++k)
+            stress[k] += sum[2 + k];
       }
-    const double a = domain.area();
+    const double a = periodic ? cell.area() : domain.area();
     stiffness      = {{k_n * ks[0] / a, k_n * ks[1] / a}};
-    view_valid     = false;
+    if (periodic) // Love–Weber over the cell, compression positive (DemSolver::compute_forces)
+      contact_stress = {{stress[0] / a, stress[1] / a, 0.5 * (stress[2] + stress[3]) / a}};
+    view_valid = false;
   }
 
   double DistributedDemSolver::wall_stress_xx() const
   {
+    if (periodic)
+      return contact_stress[0];
     return 0.5 * (wall_force[0] + wall_force[1]) / domain.height();
   }
 
   double DistributedDemSolver::wall_stress_yy() const
   {
+    if (periodic)
+      return contact_stress[1];
     return 0.5 * (wall_force[2] + wall_force[3]) / domain.width();
   }
 
@@ -813,6 +904,8 @@ namespace softpack
     const DiscSystem &d = global;
     ContactNetwork    net;
     net.domain = domain;
+    if (periodic)
+      net.periodic = PeriodicBox{true, cell.a_x(), cell.b_y(), cell.origin_x(), cell.origin_y(), cell.b_x()};
     net.bodies.reserve(d.size());
     for (std::size_t i = 0; i < d.size(); ++i)
       net.bodies.push_back({d.x[i], d.y[i], M_PI * d.radius[i] * d.radius[i], d.radius[i], d.soft[i] != 0});
@@ -821,17 +914,22 @@ namespace softpack
         if (loaded_fx[p] == 0 && loaded_fy[p] == 0)
           continue;
         const std::uint32_t i = loaded_first[p], j = loaded_second[p];
-        const double        dx = d.x[j] - d.x[i], dy = d.y[j] - d.y[i];
+        double              dx = d.x[j] - d.x[i], dy = d.y[j] - d.y[i];
+        if (periodic)
+          cell.minimum_image(dx, dy);
         const double        dist = std::sqrt(dx * dx + dy * dy), nx = dx / dist, ny = dy / dist;
         const double        overlap = d.radius[i] + d.radius[j] - dist;
         const double        f_n     = loaded_fx[p] * nx + loaded_fy[p] * ny;
         if (overlap <= 0 || f_n <= 0)
           continue;
         const double a_i = d.radius[i] - 0.5 * overlap;
-        net.contacts.push_back({int(i), int(j), d.x[i] + a_i * nx, d.y[i] + a_i * ny, loaded_fx[p], loaded_fy[p], f_n,
-                                overlap});
+        double       cx = d.x[i] + a_i * nx, cy = d.y[i] + a_i * ny;
+        if (periodic) // the contact point in the cell too
+          cell.wrap(cx, cy);
+        net.contacts.push_back({int(i), int(j), cx, cy, loaded_fx[p], loaded_fy[p], f_n, overlap});
       }
-    append_wall_contacts(net, d, domain, law);
+    if (!periodic)
+      append_wall_contacts(net, d, domain, law);
     return net;
   }
 
@@ -850,7 +948,7 @@ namespace softpack
   PackingState DistributedDemSolver::state() const
   {
     gather();
-    PackingState st{global, domain, {}, {}, {}, {}, nullptr};
+    PackingState st{global, domain, {}, {}, {}, {}, periodic_cell()};
     for (std::size_t p = 0; p < loaded_first.size(); ++p)
       if (loaded_history[p] != 0)
         {
@@ -876,6 +974,12 @@ namespace softpack
     c.put("mpi/stiffness", std::vector<double>(stiffness.begin(), stiffness.end()));
     c.put("mpi/time_step", dt);
     c.put("mpi/strip_fraction", strip_fraction);
+    if (periodic) // only then: a walled checkpoint keeps its layout
+      {
+        c.put("mpi/periodic_cell", std::vector<double>{cell.a_x(), cell.a_y(), cell.b_x(), cell.b_y(),
+                                                     cell.origin_x(), cell.origin_y()});
+        c.put("mpi/contact_stress", std::vector<double>(contact_stress.begin(), contact_stress.end()));
+      }
     // ... and this rank's part, everything its next steps read: its discs and their order, the
     // list as last built (its pairs decide the chunks of the sums, so a list built anew would
     // change the bits), the halo and the chunks' owners (rank_archives.h gathers the parts).
@@ -925,6 +1029,17 @@ namespace softpack
       wall_force[a] = w.at(a);
     stiffness      = {{k.at(0), k.at(1)}};
     strip_fraction = c.get_reals("mpi/strip_fraction");
+    if (periodic != c.has("mpi/periodic_cell"))
+      throw InputError(periodic ? "the checkpoint has no periodic cell: it was written by a run between walls" :
+                                  "the checkpoint has a periodic cell: it was written by a periodic run");
+    if (periodic)
+      {
+        const auto &h = c.get_reals("mpi/periodic_cell"), &s = c.get_reals("mpi/contact_stress");
+        if (h.size() != 6 || s.size() != 3)
+          throw InputError("the checkpoint's periodic cell is damaged (not six numbers and a stress)");
+        set_periodic_cell(PeriodicCell(h[0], h[1], h[2], h[3], h[4], h[5]));
+        contact_stress = {{s[0], s[1], s[2]}};
+      }
 
     const std::string &l = rank_archive_local;
     gid                  = c.get_integers<std::uint32_t>(l + "gid");

@@ -1,6 +1,7 @@
 // The hard-disc scene of a compression on MPI ranks: the scene of app/hard_disc_scene.cc (a
-// random gas or a saved state between walls), made the same on every rank, driven by a
-// DistributedDemSolver. What may not run across ranks is refused here before anything starts.
+// random gas or a saved state, between walls or in a periodic cell), made the same on every rank,
+// driven by a DistributedDemSolver. What may not run across ranks is refused here before anything
+// starts.
 #include <softpack/app/compression_run.h>
 #include <softpack/base/input_error.h>
 #include <softpack/base/parameters.h>
@@ -12,6 +13,7 @@
 #include <softpack/parallel/distributed_dem_solver.h>
 #include <softpack/parallel/distributed_run.h>
 #include <softpack/scene/packing_generator.h>
+#include <softpack/scene/periodic_cell.h>
 
 #include <mpi.h>
 
@@ -25,8 +27,8 @@ namespace softpack
   {
     const std::string on = " on " + std::to_string(n_ranks) + " MPI ranks: ";
     if (p.scene != "isotropic compression")
-      return "the entry 'Scene' = '" + p.scene + "'" + on + "only a compression of hard discs between walls runs "
-             "across ranks; allowed: isotropic compression (or run it without mpirun)";
+      return "the entry 'Scene' = '" + p.scene + "'" + on + "only a compression of hard discs runs across ranks; "
+             "allowed: isotropic compression (or run it without mpirun)";
     if (p.particles.soft_fraction > 0 && std::lround(p.particles.soft_fraction * p.particles.n_particles) > 0)
       {
         std::ostringstream s;
@@ -34,9 +36,10 @@ namespace softpack
           << "soft bodies do not run across ranks yet; allowed: 0 (or run the mixture without mpirun)";
         return s.str();
       }
-    if (p.domain.boundary == DomainParameters::Boundary::periodic)
-      return "the entry 'Domain/Boundary' = periodic" + on + "a periodic cell does not run across ranks yet; "
-             "allowed: walls (or run it without mpirun)";
+    if (p.compression.loading_protocol == "simple shear")
+      return "the entry 'Compression/Loading protocol' = simple shear" + on + "a sheared periodic cell does not run "
+             "across ranks yet; allowed: isotropic compression, in a periodic cell or between walls (or run the "
+             "shear without mpirun)";
     if (p.compression.initial_state.empty() && p.particles.n_particles < n_ranks)
       return "the entry 'Particles/Number of particles' = " + std::to_string(p.particles.n_particles) + on +
              "more ranks than discs; allowed: " + std::to_string(n_ranks) + " or more (or fewer ranks)";
@@ -53,14 +56,12 @@ namespace softpack
     public:
       explicit DistributedHardDiscScene(const Parameters &p)
       {
+        const bool periodic = p.domain.boundary == DomainParameters::Boundary::periodic;
         if (p.compression.initial_state.empty())
-          generate_random_gas(p.particles, discs, domain, false);
+          generate_random_gas(p.particles, discs, domain, periodic);
         else
           {
             saved  = read_snapshot(p.compression.initial_state);
-            if (saved.cell)
-              throw InputError("the entry 'Compression/Initial state' = '" + p.compression.initial_state +
-                               "' is a periodic snapshot: on several MPI ranks only walls run; allowed: a walled snapshot");
             discs  = saved.discs;
             domain = saved.domain;
             for (std::size_t i = 0; i < discs.size(); ++i)
@@ -85,6 +86,18 @@ namespace softpack
                                                      p.time_integration.neighbour_skin * p.particles.mean_diameter);
         dem->set_disc_contact_law(contact_laws().create(p.contact.law, p.contact));
         ranks = n_ranks;
+
+        // As HardDiscScene: the gas's square, or the saved state's own cell.
+        if (!p.compression.initial_state.empty() && saved.cell.has_value() != periodic)
+          throw InputError("the entry 'Domain/Boundary' = " + std::string(periodic ? "periodic" : "walls") +
+                           " with 'Compression/Initial state' = '" + p.compression.initial_state + "', a " +
+                           (saved.cell ? "periodic" : "walled") + " snapshot: allowed here: Boundary = " +
+                           (saved.cell ? "periodic" : "walls"));
+        if (periodic)
+          {
+            check_periodic_cell_size(discs, p, "discs");
+            dem->set_periodic_cell(saved.cell ? *saved.cell : PeriodicCell::rectangle(domain));
+          }
       }
 
       PackingSolver &solver() override { return *dem; }
@@ -100,7 +113,8 @@ namespace softpack
       std::string banner(const std::string &prm_file) const override
       {
         std::ostringstream s;
-        s << "softpack run " << prm_file << ": " << discs.size() << " discs on " << ranks << " MPI ranks, mu = "
+        s << "softpack run " << prm_file << ": " << discs.size() << " discs"
+          << (dem->periodic_cell() ? " in a periodic cell" : "") << " on " << ranks << " MPI ranks, mu = "
           << law.friction << ", sigma0 = " << sigma0 << " Pa, dt = " << estimate.step << " s (" << safety
           << " of the critical " << estimate.critical << " s)";
         return s.str();

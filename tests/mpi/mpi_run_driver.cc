@@ -13,6 +13,12 @@
 //                      the serial run's bits, as with the default numbering;
 //   run_kill_resume    checkpoints across ranks: a 2-rank run killed at its first checkpoint, refused
 //                      on 3 ranks and without MPI, resumed on 2 ranks to the serial run's bits;
+//   run_periodic_ranks  the same as run_ranks in a periodic cell (Domain/Boundary = periodic): the
+//                      cell, the discs wrapped into it and the contact stress the serial run's;
+//   periodic_disc_migration  this driver itself on 2 ranks in a periodic cell: a disc shot from the
+//                      first part across the cell's x face into the last one, followed step by
+//                      step against the serial DemSolver (discs, contact stress, stiffness, cell);
+//   run_periodic_kill_resume  run_kill_resume in a periodic cell;
 //   run_refused_cases  what does not run across ranks: one line from rank 0, exit 2, nothing written;
 //   chunk_sums         this driver itself on 1, 2 and 3 ranks: a pressed lattice numbered column by
 //                      column (so that most chunks of the serial sums lie on one rank, sent as
@@ -28,15 +34,18 @@
 #include <softpack/base/parameters.h>
 #include <softpack/scene/disc_system.h>
 #include <softpack/scene/packing_generator.h>
+#include <softpack/scene/periodic_cell.h>
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -117,14 +126,24 @@ namespace
     return same;
   }
 
-  // final.h5 of two runs: every disc, the walls, the springs, the contacts, bit for bit.
+  // Two periodic cells, or none, bit for bit.
+  bool same_cell(const std::optional<softpack::PeriodicCell> &a, const std::optional<softpack::PeriodicCell> &b)
+  {
+    if (!a || !b)
+      return !a && !b;
+    return same_bits({a->a_x(), a->a_y(), a->b_x(), a->b_y(), a->origin_x(), a->origin_y()},
+                     {b->a_x(), b->a_y(), b->b_x(), b->b_y(), b->origin_x(), b->origin_y()});
+  }
+
+  // final.h5 of two runs: every disc, the walls (or the periodic cell), the springs, the
+  // contacts, bit for bit.
   bool same_snapshot(const fs::path &a, const fs::path &b)
   {
     const softpack::Snapshot s = softpack::read_snapshot(a.string()), t = softpack::read_snapshot(b.string());
     bool same = same_discs(s.discs, t.discs, false) && s.history_first == t.history_first &&
                 s.history_second == t.history_second && same_bits(s.history, t.history) && s.step == t.step &&
                 std::memcmp(&s.domain, &t.domain, sizeof s.domain) == 0 && std::memcmp(&s.time, &t.time, sizeof s.time) == 0 &&
-                s.network.contacts.size() == t.network.contacts.size();
+                s.network.contacts.size() == t.network.contacts.size() && same_cell(s.cell, t.cell);
     for (std::size_t k = 0; same && k < s.network.contacts.size(); ++k)
       {
         const auto &c = s.network.contacts[k], &d = t.network.contacts[k];
@@ -163,7 +182,7 @@ namespace
     return args;
   }
 
-  // run_ranks, run_hertz_mindlin: without MPI, then on each rank count.
+  // run_ranks, run_hertz_mindlin, run_periodic_ranks: without MPI, then on each rank count.
   void against_serial(const std::string &prm, const fs::path &root, const std::vector<int> &rank_counts)
   {
     const fs::path scratch_root = fs::absolute("scratch");
@@ -389,6 +408,83 @@ namespace
     return 0;
   }
 
+  // periodic_disc_migration, the MPI side: 2 ranks, a periodic cell 7.2 by 4.4 mm. Two chains of
+  // six 1 mm discs, each pressed 1 % into the next, run across the x face (their first three
+  // discs near x_max, the others past it, near 0), and touch each other across the y face; disc
+  // 12 flies along the free lane between them towards -x, out of the first part across the x face
+  // into the last one, and drifts up into the upper chain near the end. Compressed, then held.
+  int periodic_migration_on_ranks()
+  {
+    using namespace softpack;
+    const mpi::Session session;
+    DiscSystem         d;
+    const int          n = 13;
+    const double       width = 0.0072, height = 0.0044;
+    d.resize(n);
+    for (int i = 0; i < 12; ++i)
+      {
+        d.x[i] = std::fmod(0.0052 + 0.00099 * (i % 6), width);
+        d.y[i] = i < 6 ? 0.0006 : 0.0006 - 0.00099 + height;
+        d.set_disc(i, 0.0005, 2500);
+      }
+    d.x[12] = 0.0015, d.y[12] = 0.0022;
+    d.set_disc(12, 0.0005, 2500);
+    d.vx[12] = -5.0, d.vy[12] = 1.2, d.omega[12] = 10;
+    Domain     dom{0, width, 0, height};
+    ContactLaw law;
+    law.normal_stiffness = 1e7, law.tangential_stiffness = 0.9e7, law.friction = 0.3;
+    law.damping_ratio    = 0.1;
+    const double         dt = 2e-7, skin = 1e-4;
+    DiscSystem           serial_discs = d;
+    Domain               serial_dom   = dom;
+    PeriodicCell         serial_cell  = PeriodicCell::rectangle(dom);
+    DemSolver            serial(serial_discs, serial_dom, law, 1.0, dt, skin);
+    DistributedDemSolver ranks(d, dom, law, 1.0, dt, skin);
+    serial.set_periodic_cell(serial_cell);
+    ranks.set_periodic_cell(PeriodicCell::rectangle(dom));
+    serial.initialise();
+    ranks.initialise();
+    const unsigned int owner_first = ranks.owner_of(ranks.bodies().x[12]);
+    bool               same = true, crossed = false, stressed = false, touched = false;
+    for (int s = 0; s < 5000; ++s)
+      {
+        const double rate = s < 2000 ? 5.0 : 0.0; // a compression, then none
+        const double x_before = serial.bodies().x[12];
+        serial.step(rate, rate);
+        ranks.step(rate, rate);
+        crossed = crossed || serial.bodies().x[12] > x_before + 0.5 * serial_cell.a_x(); // wrapped to x_max
+        stressed = stressed || serial.wall_stress_xx() != 0;
+        if (s % 20 == 19)
+          for (const auto &c : serial.network().contacts)
+            touched = touched || c.i == 12 || c.j == 12;
+        const PeriodicCell &c = *ranks.periodic_cell();
+        same = same && serial.wall_stress_xx() == ranks.wall_stress_xx() &&
+               serial.wall_stress_yy() == ranks.wall_stress_yy() && serial.wall_stress_xy() == ranks.wall_stress_xy() &&
+               serial.affine_stiffness_xx() == ranks.affine_stiffness_xx() &&
+               serial.affine_stiffness_yy() == ranks.affine_stiffness_yy() && serial_cell.a_x() == c.a_x() &&
+               serial_cell.b_y() == c.b_y() && serial_cell.origin_x() == c.origin_x() &&
+               serial_cell.origin_y() == c.origin_y();
+        if (s % 100 == 99)
+          same = same && same_discs(serial.bodies(), ranks.bodies(), true);
+      }
+    const unsigned int owner_last = ranks.owner_of(ranks.bodies().x[12]);
+    const auto         own        = ranks.owned_ids();
+    const bool         i_own_12   = std::find(own.begin(), own.end(), 12u) != own.end();
+    const unsigned int holder     = mpi::first_failed(!i_own_12);
+    if (mpi::rank() == 0)
+      {
+        std::cout << "disc 12 starts in the part of rank " << owner_first << ", crosses the x face: "
+                  << (crossed ? "yes" : "NO") << ", ends in the part of rank " << owner_last << ", held by rank "
+                  << holder << "\n";
+        std::cout << "neighbour list builds: " << ranks.n_list_builds() << " (serial " << serial.n_list_builds() << ")\n";
+        report("a contact stress on the way", stressed);
+        report("disc 12 in contact with a chain on the way", touched);
+        report("every step's contact stress, stiffness and cell, every 100th step's discs the serial ones, bit for bit",
+               same);
+      }
+    return 0;
+  }
+
   // chunk_sums, the MPI side: 61 columns of 32 discs, ids column by column, pressed 1 % into
   // each other and into the walls, with random velocities; compressed, then held.
   int chunk_sums_on_ranks()
@@ -462,10 +558,10 @@ namespace
       }
   }
 
-  void migration(const fs::path &driver)
+  void migration(const fs::path &driver, const std::string &option)
   {
     std::string out;
-    const int   code = run(on_ranks(2, {driver.string(), "--migration"}), out);
+    const int   code = run(on_ranks(2, {driver.string(), option}), out);
     for (const auto &line : lines_of(out))
       if (line.find("mpirun") == std::string::npos && line.find("----") == std::string::npos)
         std::cout << line << "\n";
@@ -478,7 +574,9 @@ namespace
     const std::vector<std::pair<std::string, int>> cases{
       {"subsection Particles\n  set Number of particles = 2\nend\n", 3},
       {"subsection Particles\n  set Soft fraction = 0.5\nend\n", 2},
-      {"subsection Domain\n  set Boundary = periodic\nend\n", 2},
+      {"subsection Domain\n  set Boundary = periodic\nend\nsubsection Compression\n  set Loading protocol = simple "
+       "shear\nend\n",
+       2},
       {"set Scene = single grain\n", 2}};
     int k = 0;
     for (const auto &[change, n_ranks] : cases)
@@ -505,6 +603,8 @@ int main(int argc, char **argv)
 {
   if (argc == 2 && std::string(argv[1]) == "--migration")
     return migration_on_ranks();
+  if (argc == 2 && std::string(argv[1]) == "--periodic-migration")
+    return periodic_migration_on_ranks();
   if (argc == 2 && std::string(argv[1]) == "--chunk-sums")
     return chunk_sums_on_ranks();
   if (argc != 2)
@@ -520,17 +620,19 @@ int main(int argc, char **argv)
       root = line.substr(line.find('=') + 1), root = root.substr(root.find_first_not_of(' '));
   fs::remove_all(root);
   fs::remove("mpirun.log");
-  if (test == "run_ranks")
+  if (test == "run_ranks" || test == "run_periodic_ranks")
     against_serial(prm, root, {2, 3});
   else if (test == "run_hertz_mindlin")
     against_serial(prm, root, {2});
   else if (test == "disc_migration")
-    migration(fs::canonical("/proc/self/exe"));
+    migration(fs::canonical("/proc/self/exe"), "--migration");
+  else if (test == "periodic_disc_migration")
+    migration(fs::canonical("/proc/self/exe"), "--periodic-migration");
   else if (test == "chunk_sums")
     chunk_sums(fs::canonical("/proc/self/exe"));
   else if (test == "run_spatial_numbering")
     spatial_numbering(prm, root);
-  else if (test == "run_kill_resume")
+  else if (test == "run_kill_resume" || test == "run_periodic_kill_resume")
     kill_and_resume(prm, root);
   else if (test == "run_refused_cases")
     refused(prm, root);

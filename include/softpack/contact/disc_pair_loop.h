@@ -40,12 +40,15 @@ namespace softpack
    * @brief What disc_pair_loop_in() hands on per pair besides its forces and chunk sums: here
    * nothing, compiled away (the serial solvers). A sink with `wanted = true` gets
    * `stiffness(p, k d² n_x⁴, k d² n_y⁴)` for every pair p, zeros for a pair out of contact: the
-   * very terms of the chunk sums stiffness_sums (the distributed solver sums them by global pair).
+   * very terms of the chunk sums stiffness_sums (the distributed solver sums them by global pair);
+   * in a periodic cell also `stress(p, d_x f_x, d_y f_y, d_x f_y, d_y f_x)`, the terms of
+   * stress_sums (zeros out of contact).
    */
   struct NoPairTerms
   {
     static constexpr bool wanted = false;
     void stiffness(std::size_t, double, double) const {}
+    void stress(std::size_t, double, double, double, double) const {}
   };
 
   template <typename Law, bool periodic, bool sheared = false, typename Terms = NoPairTerms>
@@ -84,7 +87,11 @@ namespace softpack
               list.history[p] = 0;
               out.fx[p] = out.fy[p] = out.torque_first[p] = out.torque_second[p] = 0;
               if constexpr (Terms::wanted)
-                terms.stiffness(p, 0.0, 0.0);
+                {
+                  terms.stiffness(p, 0.0, 0.0);
+                  if constexpr (periodic)
+                    terms.stress(p, 0.0, 0.0, 0.0, 0.0);
+                }
               continue;
             }
           const double d = std::sqrt(d2), nx = dx / d, ny = dy / d;
@@ -112,10 +119,13 @@ namespace softpack
             terms.stiffness(p, k_xx, k_yy);
           if constexpr (periodic)
             {
-              sxx += dx * out.fx[p];
-              syy += dy * out.fy[p];
-              sxy += dx * out.fy[p];
-              syx += dy * out.fx[p];
+              const double s_xx = dx * out.fx[p], s_yy = dy * out.fy[p], s_xy = dx * out.fy[p], s_yx = dy * out.fx[p];
+              sxx += s_xx;
+              syy += s_yy;
+              sxy += s_xy;
+              syx += s_yx;
+              if constexpr (Terms::wanted)
+                terms.stress(p, s_xx, s_yy, s_xy, s_yx);
             }
         }
       chunk_stiffness[c] = {{kxx, kyy}};

@@ -68,6 +68,12 @@ namespace softpack
     const PeriodicCell *periodic_cell() const { return periodic; }
 
     /**
+     * Throws InputError if @p cell is narrower than twice @p cutoff (what a periodic build
+     * checks with its own cutoff): a list over part of the discs checks with the whole packing's.
+     */
+    static void check_periodic_width(const PeriodicCell &cell, double cutoff);
+
+    /**
      * Builds the list for the current positions, keeping the history of pairs that persist;
      * @p domain is ignored in a periodic cell.
      */

@@ -20,8 +20,8 @@ namespace softpack
   struct HookeanDiscLaw;
 
   /**
-   * @brief The DEM of rigid discs between walls on the MPI ranks of a job, bit for bit the serial
-   * DemSolver's (dynamics/dem_solver.h) on any number of ranks.
+   * @brief The DEM of rigid discs between walls or in a periodic cell on the MPI ranks of a job,
+   * bit for bit the serial DemSolver's (dynamics/dem_solver.h) on any number of ranks.
    *
    * Each rank owns the discs of one vertical strip of the box (strip edges are fixed fractions of
    * the box width, chosen at the start so that each strip holds N/K discs: the parts follow the
@@ -40,6 +40,15 @@ namespace softpack
    * rank's is summed there and only its sums travel; a chunk that straddles ranks travels as its
    * per-disc and per-pair terms (the pair loop writes the pairs' terms), merged by global disc id
    * and global pair index on every rank and added in the serial order (doc/theory.md).
+   *
+   * In a periodic cell (set_periodic_cell(); rectangular: a compression, not a shear) the strips
+   * still cut x, and the first and the last are neighbours across the x face: a disc near it is
+   * also the other side's ghost, and y wraps within every strip. Ghosts keep their coordinates in
+   * the cell (no copy shifted by the cell vector): every pair's difference is its minimum image,
+   * taken by the pair loop as the serial one takes it, from the same two numbers, so it has the
+   * serial bits. The owners wrap their discs into the cell after each move; the strips' edges are
+   * fractions of the cell's width; the servo reads the contacts' Love–Weber stress, summed over
+   * pairs in the serial chunks beside the affine stiffness.
    *
    * The queries of the run loop (bodies(), network(), state(), kinetic_energies(),
    * velocity_power(), save()) gather the whole packing on every rank: they are collective, and
@@ -67,6 +76,14 @@ namespace softpack
     /** As DemSolver's; only the built-in laws (Hookean, Hertz-Mindlin): throws InputError else. */
     void set_disc_contact_law(std::unique_ptr<DiscContactLaw> disc_law);
 
+    /**
+     * Makes the packing periodic in (a copy of) @p cell, before initialise() or load(); the
+     * domain becomes its bounding box. A tilted cell is refused (InputError): only a
+     * rectangle is cut into strips.
+     */
+    void set_periodic_cell(const PeriodicCell &cell);
+    const PeriodicCell *periodic_cell() const override { return periodic ? &cell : nullptr; }
+
     /** The parts, the ghosts, the lists and the forces of the initial state (collective). */
     void initialise();
     /** The same with the springs of a saved state, by global id pair. */
@@ -79,6 +96,7 @@ namespace softpack
 
     double wall_stress_xx() const override;
     double wall_stress_yy() const override;
+    double wall_stress_xy() const override { return periodic ? contact_stress[2] : 0.0; }
     double affine_stiffness_xx() const override { return stiffness[0]; }
     double affine_stiffness_yy() const override { return stiffness[1]; }
 
@@ -144,7 +162,9 @@ namespace softpack
     std::vector<double>             strip_fraction; // K+1 fractions of the box width
 
     // This rank's discs: own and ghosts, in increasing global id.
-    Domain                     domain;
+    Domain                     domain; // the walls, or the periodic cell's bounding box
+    PeriodicCell               cell;   // (periodic only) the list points to it
+    bool                       periodic = false;
     DiscSystem                 local;
     std::vector<std::uint32_t> gid;
     std::vector<std::uint32_t> owned; // local indices of the own discs
@@ -152,7 +172,9 @@ namespace softpack
     NeighbourList              list;
     std::vector<double>        pair_fx, pair_fy, pair_tq_first, pair_tq_second;
     std::vector<std::uint64_t> global_pair_index; // of each local pair whose first disc is owned
-    std::vector<double>        pair_kxx, pair_kyy;  // each local pair's stiffness terms (pair loop)
+    // Each local pair's terms of the serial sums (pair loop), pair_width numbers a pair: its
+    // stiffness k_xx, k_yy, and in a periodic cell its stress d_x f_x, d_y f_y, d_x f_y, d_y f_x.
+    std::vector<double>        pair_term;
     // The owner of each chunk of the serial sums (512 discs, 512 pairs): the rank whose discs
     // (first discs of the pairs) they all are, -1 where it straddles ranks.
     std::vector<int> disc_chunk_owner, pair_chunk_owner;
@@ -166,6 +188,7 @@ namespace softpack
 
     std::array<double, 4> wall_force{};
     std::array<double, 2> stiffness{};
+    std::array<double, 3> contact_stress{}; // σ_xx, σ_yy, σ_xy of the pairs (periodic)
 
     // Communication measures.
     double        seconds_halo = 0, seconds_rebuild = 0, seconds_reduce = 0;
@@ -175,7 +198,11 @@ namespace softpack
     // This step's wall and stiffness terms, and the buffers of their gather.
     std::vector<double> terms, term_slot_buffer, term_all;
     std::vector<std::array<double, 6>> wall_partials; // this rank's chunk sums, by chunk
-    std::vector<std::array<double, 2>> pair_partials;
+    std::vector<std::array<double, 6>> pair_partials; // (the first pair_width() numbers used)
+    /** The numbers of a pair's terms: 2 stiffness terms, and 4 stress terms in a periodic cell. */
+    std::size_t pair_width() const { return periodic ? 6 : 2; }
+    /** A disc's position back into the periodic cell, and its rebuild reference with it. */
+    void wrap_owned();
 
     // The gathered packing (queries), fresh while view_valid.
     mutable DiscSystem                 global;
