@@ -1,6 +1,6 @@
 // The step of the hard-disc DEM on MPI ranks against the serial one, in one binary on the same
-// state (a final.h5 between walls, given as argument; e.g. a jammed prm/hard_discs.prm): walls
-// fixed, `steps` steps of DemSolver (rank 0 only, alone) and of DistributedDemSolver on every
+// state (a final.h5 between walls or in a periodic cell, given as argument; e.g. a jammed
+// prm/hard_discs.prm or prm/periodic_hard_discs.prm): walls (or cell) fixed, `steps` steps of DemSolver (rank 0 only, alone) and of DistributedDemSolver on every
 // rank. On 1 rank it measures what the distributed machinery costs without any message
 // (every chunk of the sums is then the rank's); on K ranks, the whole. The states must
 // agree bit for bit at the end. One thread per rank. With `by-x` the discs are first numbered
@@ -15,6 +15,7 @@
 #include <softpack/dynamics/dem_solver.h>
 #include <softpack/io/snapshot.h>
 #include <softpack/parallel/distributed_dem_solver.h>
+#include <softpack/scene/periodic_cell.h>
 
 #include <algorithm>
 #include <chrono>
@@ -74,10 +75,13 @@ int main(int argc, char **argv)
   double cpu_serial = 0;
   DiscSystem serial_discs = s.discs;
   Domain     serial_domain = s.domain;
+  PeriodicCell serial_cell = s.cell ? *s.cell : PeriodicCell();
   double     t_serial      = 0;
   if (mpi::rank() == 0)
     {
       DemSolver serial(serial_discs, serial_domain, law, 0, dt, skin);
+      if (s.cell)
+        serial.set_periodic_cell(serial_cell);
       serial.initialise(s.history_first, s.history_second, s.history);
       const auto   t0 = std::chrono::steady_clock::now();
       const double c0 = cpu();
@@ -87,6 +91,8 @@ int main(int argc, char **argv)
       cpu_serial = cpu() - c0;
     }
   DistributedDemSolver ranks(s.discs, s.domain, law, 0, dt, skin);
+  if (s.cell)
+    ranks.set_periodic_cell(*s.cell);
   ranks.initialise(s.history_first, s.history_second, s.history);
   const auto   t0 = std::chrono::steady_clock::now();
   const double c0 = cpu();
@@ -101,11 +107,11 @@ int main(int argc, char **argv)
       const bool same = std::memcmp(d.x.data(), serial_discs.x.data(), d.size() * sizeof(double)) == 0 &&
                         std::memcmp(d.vx.data(), serial_discs.vx.data(), d.size() * sizeof(double)) == 0;
       const auto chunks = ranks.chunks();
-      std::printf("%zu discs, %d steps, %u rank(s): serial %.2f us/step (CPU %.2f), distributed %.2f us/step "
+      std::printf("%zu discs%s, %d steps, %u rank(s): serial %.2f us/step (CPU %.2f), distributed %.2f us/step "
                   "(CPU %.2f; %.2fx); rank 0: halo %.2f, rebuilds %.2f, global sums %.2f us/step; %.1f ghosts, "
                   "%.0f bytes sent/step; chunks held whole by one rank: discs %zu of %zu, pairs %zu of %zu; "
                   "same state: %s\n",
-                  d.size(), steps, mpi::n_ranks(), 1e6 * t_serial / steps, 1e6 * cpu_serial / steps,
+                  d.size(), s.cell ? " in a periodic cell" : "", steps, mpi::n_ranks(), 1e6 * t_serial / steps, 1e6 * cpu_serial / steps,
                   1e6 * t_ranks / steps, 1e6 * cpu_ranks / steps, t_serial / t_ranks, 1e6 * parts[0].second / steps,
                   1e6 * parts[1].second / steps, 1e6 * parts[2].second / steps, ranks.mean_ghosts(),
                   ranks.bytes_per_step(), chunks[0], chunks[1], chunks[2], chunks[3], same ? "yes" : "NO");
