@@ -93,6 +93,10 @@ namespace softpack
                            " with 'Compression/Initial state' = '" + p.compression.initial_state + "', a " +
                            (saved.cell ? "periodic" : "walled") + " snapshot: allowed here: Boundary = " +
                            (saved.cell ? "periodic" : "walls"));
+        if (saved.cell && !saved.cell->rectangular())
+          throw InputError("the entry 'Compression/Initial state' = '" + p.compression.initial_state +
+                           "' holds a tilted (sheared) periodic cell: on several MPI ranks only a rectangular cell "
+                           "runs; allowed: a compressed state (or run it without mpirun)");
         if (periodic)
           {
             check_periodic_cell_size(discs, p, "discs");
