@@ -101,10 +101,10 @@ namespace softpack
     for (unsigned int f = 0; f < faces.n_faces; ++f)
       {
         const unsigned int *nodes = &faces.nodes[f * m];
-        // Cheap rejection: a point of the face is Σ N_a x_a with Σ |N_a| ≤ 2 (the Lebesgue
-        // constant of FE_Q's Gauss–Lobatto support points, degree ≤ 4), so it lies within
-        // 2 · 2M of node 0, M = max_a |x_a − x_0|; none is inside if |x_0 − c| ≥ r + 4M, which
-        // holds when |x_0 − c|² ≥ 2r² + 32M².
+        // Cheap rejection: each of the face's points lies within faces.reach · M of its node 0,
+        // M = max_a |x_a − x_0| (soft_body_template.h), so none is inside the disc if
+        // |x_0 − c| ≥ r + reach · M (with a margin far above round-off). Only whole faces are
+        // skipped, none of whose points would have counted: the forces keep their bits.
         const double x0 = soft.x[o + nodes[0]] - cx, y0 = soft.y[o + nodes[0]] - cy;
         double       m2 = 0;
         for (unsigned int a = 1; a < m; ++a)
@@ -112,7 +112,8 @@ namespace softpack
             const double ex = soft.x[o + nodes[a]] - cx - x0, ey = soft.y[o + nodes[a]] - cy - y0;
             m2 = std::max(m2, ex * ex + ey * ey);
           }
-        if (x0 * x0 + y0 * y0 >= 2 * r * r + 32 * m2)
+        const double out = (r + faces.reach * std::sqrt(m2)) * (1 + 1e-9);
+        if (x0 * x0 + y0 * y0 >= out * out)
           continue;
         for (unsigned int q = 0; q < faces.n_points; ++q)
           {

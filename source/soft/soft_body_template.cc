@@ -179,6 +179,13 @@ namespace softpack
                 }
               ++bf.n_faces;
             }
+      for (std::size_t fq = 0; fq < std::size_t(bf.n_faces) * bf.n_points; ++fq)
+        {
+          double s = 0;
+          for (unsigned int a = 1; a < bf.nodes_per_face; ++a)
+            s += std::abs(bf.value[fq * bf.nodes_per_face + a]);
+          bf.reach = std::max(bf.reach, s);
+        }
     };
     fill_faces(degree + 2, boundary_faces, true);
     if (contact_face_points > 0)

@@ -109,6 +109,9 @@ namespace softpack
       std::vector<double>       value;      // [(f * n_points + q) * nodes_per_face + a]
       std::vector<double>       derivative; // d/ds, same layout
       std::vector<double>       weight;     // [f * n_points + q]
+      // max over the points of Σ_{a>0} |N_a|: every point p = Σ N_a x_a of a face lies within
+      // reach · max_a |x_a − x_0| of its node 0 (since Σ N_a = 1), whatever the face's shape.
+      double reach = 0;
     };
     BoundaryFaces boundary_faces;
     /** The same faces with the contact rule (empty unless the constructor was given its points). */
