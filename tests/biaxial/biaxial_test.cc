@@ -190,12 +190,14 @@ int main()
   check("the snapshot at eps_yy = 0.05: H / H0", half.domain.height() / start.domain.height(), 0.95, 1e-5);
   check("summary: jammed keeps SPEC §2's meaning (a loaded state is not)", json_value(summary, "jammed"), 0, 0);
 
-  // A mixture is loaded the same way: 30 bodies, 9 soft, at I = 0.01 to eps_yy = 0.02.
-  std::printf("# 30 bodies, 9 of them soft, jammed at 1 MPa, then loaded axially at I = 0.01 to eps_yy = 0.02\n");
+  // A mixture is loaded the same way: 30 bodies, 9 soft, at the prm's quasi-static I = 0.001 to
+  // eps_yy = 0.02. (At I = 0.01 the side walls of so small a mixture lag: mean sigma_xx/sigma0
+  // 1.051 ± 0.010 measured with the packing default's bodies and faces; the user guide says so.)
+  std::printf("# 30 bodies, 9 of them soft, jammed at 1 MPa, then loaded axially at I = 0.001 to eps_yy = 0.02\n");
   std::ofstream("mixture.prm") << "include " << SOURCE_DIR << "/../../prm/biaxial_test.prm\n"
                                << "set Output directory = mixture\n"
                                << "subsection Particles\n set Number of particles = 30\n set Soft fraction = 0.3\nend\n"
-                               << "subsection Biaxial\n set Inertial number = 0.01\n set Axial strain = 0.02\n"
+                               << "subsection Biaxial\n set Inertial number = 0.001\n set Axial strain = 0.02\n"
                                << " set Snapshot strains =\nend\n"
                                << "subsection Analysis\n set Cell analysis = false\nend\n"
                                << "subsection Output\n set Testing = true\nend\n";
