@@ -20,7 +20,10 @@
 #include <string>
 #include <sys/wait.h>
 
+#include "../softpack_process.h"
+
 using namespace softpack;
+using softpack_tests::run_softpack;
 
 namespace
 {
@@ -31,18 +34,6 @@ namespace
     const bool ok = value >= lo && value <= hi;
     n_failed += !ok;
     std::printf("%-52s %12.6f  %s\n", what.c_str(), value, ok ? "ok" : "FAILED");
-  }
-
-  /** Runs the softpack executable; returns its exit status, output into @p text. */
-  int run_softpack(const std::string &args, std::string &text)
-  {
-    FILE *pipe = popen((std::string(SOFTPACK_BINARY) + " " + args + " 2>&1").c_str(), "r");
-    std::array<char, 4096> buffer{};
-    text.clear();
-    while (fgets(buffer.data(), buffer.size(), pipe))
-      text += buffer.data();
-    const int status = pclose(pipe);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
 
   std::string contents(const std::string &file)

@@ -12,6 +12,7 @@
 #include <softpack/io/snapshot.h>
 
 #include "../checks.h"
+#include "../softpack_process.h"
 
 #include <sys/wait.h>
 
@@ -26,32 +27,11 @@
 
 using namespace softpack;
 using softpack_tests::check;
+using softpack_tests::run_softpack;
+using softpack_tests::json_value;
 
 namespace
 {
-  int run_softpack(const std::string &args, std::string &text)
-  {
-    FILE *pipe = popen((std::string(SOFTPACK_BINARY) + " " + args + " 2>&1").c_str(), "r");
-    std::array<char, 4096> buffer{};
-    text.clear();
-    while (fgets(buffer.data(), buffer.size(), pipe))
-      text += buffer.data();
-    const int status = pclose(pipe);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-
-  double json_value(const std::string &file, const std::string &key)
-  {
-    std::ifstream     in(file);
-    std::stringstream s;
-    s << in.rdbuf();
-    const std::string text = s.str();
-    std::smatch       m;
-    if (!std::regex_search(text, m, std::regex("\"" + key + "\": ([-+0-9.eE]+|true|false|null)")))
-      return -999;
-    return m[1] == "true" ? 1 : m[1] == "false" ? 0 : m[1] == "null" ? NAN : std::stod(m[1]);
-  }
-
   std::string prm(const std::string &dir, const unsigned int n_particles, const std::string &extra = "")
   {
     const std::string name = dir + ".prm";

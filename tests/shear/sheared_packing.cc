@@ -14,6 +14,7 @@
 #include <softpack/scene/periodic_cell.h>
 
 #include "../checks.h"
+#include "../softpack_process.h"
 
 #include <sys/wait.h>
 
@@ -31,51 +32,12 @@
 using namespace softpack;
 using softpack_tests::check;
 using softpack_tests::check_below;
+using softpack_tests::run_softpack;
+using softpack_tests::json_value;
+using softpack_tests::read_csv;
 
 namespace
 {
-  int run_softpack(const std::string &args, std::string &text)
-  {
-    FILE *pipe = popen((std::string(SOFTPACK_BINARY) + " " + args + " 2>&1").c_str(), "r");
-    std::array<char, 4096> buffer{};
-    text.clear();
-    while (fgets(buffer.data(), buffer.size(), pipe))
-      text += buffer.data();
-    const int status = pclose(pipe);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-
-  double json_value(const std::string &file, const std::string &key)
-  {
-    std::ifstream     in(file);
-    std::stringstream s;
-    s << in.rdbuf();
-    const std::string text = s.str();
-    std::smatch       m;
-    if (!std::regex_search(text, m, std::regex("\"" + key + "\": ([-+0-9.eE]+|true|false|null)")))
-      return -999;
-    return m[1] == "true" ? 1 : m[1] == "false" ? 0 : m[1] == "null" ? NAN : std::stod(m[1]);
-  }
-
-  // shear.csv as columns by name.
-  std::vector<std::vector<double>> read_csv(const std::string &file, std::vector<std::string> &header)
-  {
-    std::ifstream in(file);
-    std::string   line, cell;
-    std::getline(in, line);
-    header.clear();
-    for (std::stringstream s(line); std::getline(s, cell, ',');)
-      header.push_back(cell);
-    std::vector<std::vector<double>> columns(header.size());
-    while (std::getline(in, line))
-      {
-        std::stringstream s(line);
-        for (std::size_t k = 0; k < header.size() && std::getline(s, cell, ','); ++k)
-          columns[k].push_back(std::stod(cell));
-      }
-    return columns;
-  }
-
   void sheared_cell()
   {
     std::printf("# The sheared cell: Lees–Edwards flip, tilted PeriodicBox\n");
