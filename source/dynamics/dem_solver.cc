@@ -307,9 +307,7 @@ namespace softpack
     c.put("dem/time_step", dt);
     if (cell) // only then: a walled checkpoint keeps its layout
       {
-        c.put("dem/periodic_cell", std::vector<double>{cell->a_x(), cell->a_y(), cell->b_x(), cell->b_y(),
-                                                     cell->origin_x(), cell->origin_y()});
-        c.put("dem/contact_stress", std::vector<double>(contact_stress.begin(), contact_stress.end()));
+        softpack::save(c, "dem/", *cell, contact_stress);
       }
   }
 
@@ -331,14 +329,8 @@ namespace softpack
     stiffness = {{k.at(0), k.at(1)}};
     if (cell)
       {
-        if (!c.has("dem/periodic_cell"))
-          throw InputError("the checkpoint has no periodic cell: it was written by a run between walls");
-        const auto &h = c.get_reals("dem/periodic_cell"), &s = c.get_reals("dem/contact_stress");
-        if (h.size() != 6 || s.size() != 3)
-          throw InputError("the checkpoint's periodic cell is damaged (not six numbers and a stress)");
-        *cell          = PeriodicCell(h[0], h[1], h[2], h[3], h[4], h[5]);
-        domain         = cell->bounding_box();
-        contact_stress = {{s[0], s[1], s[2]}};
+        softpack::load(c, "dem/", *cell, contact_stress);
+        domain = cell->bounding_box();
       }
   }
 

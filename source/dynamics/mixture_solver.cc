@@ -622,9 +622,7 @@ namespace softpack
       c.put_integer("mixture/contact_face_points", soft.shape().contact_faces.n_points);
     if (cell) // only then: a walled checkpoint keeps its layout
       {
-        c.put("mixture/periodic_cell", std::vector<double>{cell->a_x(), cell->a_y(), cell->b_x(), cell->b_y(),
-                                                         cell->origin_x(), cell->origin_y()});
-        c.put("mixture/contact_stress", std::vector<double>(contact_stress.begin(), contact_stress.end()));
+        softpack::save(c, "mixture/", *cell, contact_stress);
       }
   }
 
@@ -651,14 +649,8 @@ namespace softpack
     softpack::load(c, "", domain);
     if (cell != nullptr) // the cell is state; a walled checkpoint has none
       {
-        if (!c.has("mixture/periodic_cell"))
-          throw InputError("the checkpoint has no periodic cell: it was written by a run between walls");
-        const auto &h = c.get_reals("mixture/periodic_cell"), &sg = c.get_reals("mixture/contact_stress");
-        if (h.size() != 6 || sg.size() != 3)
-          throw InputError("the checkpoint's periodic cell is damaged (not six numbers and a stress)");
-        *cell          = PeriodicCell(h[0], h[1], h[2], h[3], h[4], h[5]);
-        domain         = cell->bounding_box();
-        contact_stress = {{sg[0], sg[1], sg[2]}};
+        softpack::load(c, "mixture/", *cell, contact_stress);
+        domain = cell->bounding_box();
       }
     else if (c.has("mixture/periodic_cell"))
       throw InputError("the checkpoint has a periodic cell: it was written by a run with Domain/Boundary = periodic");

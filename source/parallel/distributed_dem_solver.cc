@@ -224,6 +224,19 @@ namespace softpack
     domain = cell.bounding_box();
   }
 
+  void DistributedDemSolver::strain_box(const AffineStep &affine)
+  {
+    // As DemSolver::apply: a periodic cell is strained and the domain is its bounding box; else
+    // the walls move.
+    if (periodic)
+      {
+        cell.scale(affine.sx, affine.sy, affine.cx, affine.cy);
+        domain = cell.bounding_box();
+      }
+    else
+      affine.apply(domain);
+  }
+
   void DistributedDemSolver::wrap_owned()
   {
     // DemSolver::wrap_into_cell for the own discs (their ghosts get the wrapped positions).
@@ -583,13 +596,7 @@ namespace softpack
       {
         const AffineStep affine(domain, rate_x, rate_y, dt);
         affine.apply(local.x, local.y, owned);
-        if (periodic) // DemSolver::apply: the cell is strained, the domain is its bounding box
-          {
-            cell.scale(affine.sx, affine.sy, affine.cx, affine.cy);
-            domain = cell.bounding_box();
-          }
-        else
-          affine.apply(domain);
+        strain_box(affine);
         // NeighbourList::apply_affine on the reference positions, and its strain measure.
         for (const auto k : owned)
           {
@@ -622,14 +629,9 @@ namespace softpack
   {
     const AffineStep affine = AffineStep::scaling(domain, scale);
     affine.apply(local.x, local.y, owned);
+    strain_box(affine);
     if (periodic)
-      {
-        cell.scale(affine.sx, affine.sy, affine.cx, affine.cy);
-        domain = cell.bounding_box();
-        wrap_owned();
-      }
-    else
-      affine.apply(domain);
+      wrap_owned();
     rebuild();
     compute_forces();
   }
@@ -975,11 +977,7 @@ namespace softpack
     c.put("mpi/time_step", dt);
     c.put("mpi/strip_fraction", strip_fraction);
     if (periodic) // only then: a walled checkpoint keeps its layout
-      {
-        c.put("mpi/periodic_cell", std::vector<double>{cell.a_x(), cell.a_y(), cell.b_x(), cell.b_y(),
-                                                     cell.origin_x(), cell.origin_y()});
-        c.put("mpi/contact_stress", std::vector<double>(contact_stress.begin(), contact_stress.end()));
-      }
+      softpack::save(c, "mpi/", cell, contact_stress);
     // ... and this rank's part, everything its next steps read: its discs and their order, the
     // list as last built (its pairs decide the chunks of the sums, so a list built anew would
     // change the bits), the halo and the chunks' owners (rank_archives.h gathers the parts).
@@ -1029,16 +1027,13 @@ namespace softpack
       wall_force[a] = w.at(a);
     stiffness      = {{k.at(0), k.at(1)}};
     strip_fraction = c.get_reals("mpi/strip_fraction");
-    if (periodic != c.has("mpi/periodic_cell"))
-      throw InputError(periodic ? "the checkpoint has no periodic cell: it was written by a run between walls" :
-                                  "the checkpoint has a periodic cell: it was written by a periodic run");
+    if (!periodic && c.has("mpi/periodic_cell"))
+      throw InputError("the checkpoint has a periodic cell: it was written by a periodic run");
     if (periodic)
       {
-        const auto &h = c.get_reals("mpi/periodic_cell"), &s = c.get_reals("mpi/contact_stress");
-        if (h.size() != 6 || s.size() != 3)
-          throw InputError("the checkpoint's periodic cell is damaged (not six numbers and a stress)");
-        set_periodic_cell(PeriodicCell(h[0], h[1], h[2], h[3], h[4], h[5]));
-        contact_stress = {{s[0], s[1], s[2]}};
+        PeriodicCell saved = cell;
+        softpack::load(c, "mpi/", saved, contact_stress);
+        set_periodic_cell(saved);
       }
 
     const std::string &l = rank_archive_local;

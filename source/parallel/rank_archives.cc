@@ -13,14 +13,6 @@ namespace softpack
 {
   namespace
   {
-    bool mpi_running()
-    {
-      int initialised = 0, finalised = 0;
-      MPI_Initialized(&initialised);
-      MPI_Finalized(&finalised);
-      return initialised && !finalised;
-    }
-
     void put_bytes(std::vector<char> &out, const void *data, const std::size_t n)
     {
       const char *c = static_cast<const char *>(data);
@@ -137,7 +129,7 @@ namespace softpack
     archive                      = without(archive, rank_archive_local);
     const unsigned int n_ranks = mpi::n_ranks(), rank = mpi::rank();
     archive.put_integer("mpi/n_ranks", n_ranks);
-    if (!mpi_running())
+    if (n_ranks == 1) // without MPI (mpi::n_ranks() is 1 then) or on one rank: no message
       {
         unpack(mine.data(), mine.data() + mine.size(), archive, "mpi/rank0/");
         return;
@@ -184,7 +176,7 @@ namespace softpack
   {
     if (const std::string why = rank_count_mismatch(archive); !why.empty())
       throw InputError(why);
-    if (n_ranks_of(archive) == 1 && !archive.has("mpi/n_ranks"))
+    if (!archive.has("mpi/n_ranks")) // a run without MPI wrote it: nothing to pick
       return;
     archive = without(archive, "mpi/rank", "mpi/rank" + std::to_string(mpi::rank()) + "/", rank_archive_local);
   }

@@ -2,6 +2,7 @@
 #include <softpack/base/state_archive.h>
 #include <softpack/scene/disc_system.h>
 #include <softpack/scene/domain.h>
+#include <softpack/scene/periodic_cell.h>
 #include <softpack/scene/scene_archive.h>
 
 namespace softpack
@@ -44,5 +45,23 @@ namespace softpack
   {
     const auto &v = c.get_reals(prefix + "domain");
     domain        = Domain{v.at(0), v.at(1), v.at(2), v.at(3)};
+  }
+
+  void save(StateArchive &c, const std::string &prefix, const PeriodicCell &cell, const std::array<double, 3> &stress)
+  {
+    c.put(prefix + "periodic_cell",
+          std::vector<double>{cell.a_x(), cell.a_y(), cell.b_x(), cell.b_y(), cell.origin_x(), cell.origin_y()});
+    c.put(prefix + "contact_stress", std::vector<double>(stress.begin(), stress.end()));
+  }
+
+  void load(const StateArchive &c, const std::string &prefix, PeriodicCell &cell, std::array<double, 3> &stress)
+  {
+    if (!c.has(prefix + "periodic_cell"))
+      throw InputError("the checkpoint has no periodic cell: it was written by a run between walls");
+    const auto &h = c.get_reals(prefix + "periodic_cell"), &s = c.get_reals(prefix + "contact_stress");
+    if (h.size() != 6 || s.size() != 3)
+      throw InputError("the checkpoint's periodic cell is damaged (not six numbers and a stress)");
+    cell   = PeriodicCell(h[0], h[1], h[2], h[3], h[4], h[5]);
+    stress = {{s[0], s[1], s[2]}};
   }
 } // namespace softpack

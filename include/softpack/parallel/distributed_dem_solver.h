@@ -16,6 +16,7 @@
 
 namespace softpack
 {
+  struct AffineStep;
   struct HertzMindlinDiscLaw;
   struct HookeanDiscLaw;
 
@@ -203,6 +204,8 @@ namespace softpack
     std::size_t pair_width() const { return periodic ? 6 : 2; }
     /** A disc's position back into the periodic cell, and its rebuild reference with it. */
     void wrap_owned();
+    /** The walls, or the periodic cell and its bounding box, under an affine step. */
+    void strain_box(const AffineStep &affine);
 
     // The gathered packing (queries), fresh while view_valid.
     mutable DiscSystem                 global;
