@@ -22,7 +22,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from plot_biaxial import columns as curves  # noqa: E402  (biaxial.csv as named columns)
-from seed_means import mean_se, runs_by_soft_fraction  # noqa: E402
+from seed_means import runs_by_soft_fraction, seed_table  # noqa: E402
 
 study = sys.argv[1] if len(sys.argv) > 1 else "doc/study/biaxial"
 measures = [("peak q/p", "biaxial_peak_q_over_p"), ("steady q/p", "biaxial_steady_q_over_p"),
@@ -49,16 +49,9 @@ scene = (f"N = {first['n_particles']}, mu = {first['friction_coefficient']:g}, "
          f"I = {first['biaxial_inertial_number']:g}, sigma_xx = sigma0")
 lines = [f"Biaxial test between walls to eps_yy = {target:.3g} (steady: eps_yy in [{target / 2:.3g}, {target:.3g}]), "
          f"{scene}; mean ± standard error over the seeds (their number in brackets). Made by "
-         f"scripts/plot_biaxial_study.py from {study}/runs.", "",
-         "| kappa (seeds) | " + " | ".join(m for m, _ in measures) + " |", "|---|" + "---|" * len(measures)]
-table = {}
-for k in kappas:
-    cells = []
-    for name, key in measures:
-        m, se, n = mean_se([s.get(key) for _, s in runs[k]])
-        table[(k, name)] = (m, se)
-        cells.append(f"{m:.4f} ± {se:.4f}" if math.isfinite(se) else f"{m:.4f}")
-    lines.append(f"| {k:g} ({len(runs[k])}) | " + " | ".join(cells) + " |")
+         f"scripts/plot_biaxial_study.py from {study}/runs.", ""]
+rows, table = seed_table(runs, measures)
+lines += rows
 if missing:
     lines += ["", "Not finished: " + ", ".join(missing)]
 with open(os.path.join(study, "biaxial_study.md"), "w") as f:

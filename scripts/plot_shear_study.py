@@ -21,7 +21,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from plot_shear import columns as curves  # noqa: E402  (shear.csv as named columns)
-from seed_means import mean_se, runs_by_soft_fraction  # noqa: E402
+from seed_means import runs_by_soft_fraction, seed_table  # noqa: E402
 
 study = sys.argv[1] if len(sys.argv) > 1 else "doc/study/shear"
 measures = [("mu_eff", "shear_steady_mu_eff"), ("sigma_n/sigma0", "shear_steady_normal_stress_over_sigma0"),
@@ -46,16 +46,9 @@ scene = (f"N = {first['n_particles']}, mu = {first['friction_coefficient']:g}, I
          f"sigma_n = {first['shear_normal_stress']:g} Pa")
 lines = [f"Steady state of simple shear (gamma in [{gamma / 2:.3g}, {gamma:.3g}]), {scene}, periodic cell; mean ± "
          f"standard error over the seeds (their number in brackets). Made by scripts/plot_shear_study.py from "
-         f"{study}/runs.", "",
-         "| kappa (seeds) | " + " | ".join(m for m, _ in measures) + " |", "|---|" + "---|" * len(measures)]
-table = {}
-for k in kappas:
-    cells = []
-    for name, key in measures:
-        m, se, n = mean_se([s.get(key) for _, s in runs[k]])
-        table[(k, name)] = (m, se)
-        cells.append(f"{m:.4f} ± {se:.4f}" if math.isfinite(se) else f"{m:.4f}")
-    lines.append(f"| {k:g} ({len(runs[k])}) | " + " | ".join(cells) + " |")
+         f"{study}/runs.", ""]
+rows, table = seed_table(runs, measures)
+lines += rows
 if missing:
     lines += ["", "Not finished: " + ", ".join(missing)]
 with open(os.path.join(study, "shear_study.md"), "w") as f:

@@ -27,3 +27,18 @@ def runs_by_soft_fraction(study):
         kappa = float(os.path.basename(d).split("=")[1])  # the run directory names the value
         runs.setdefault(kappa, []).append((d, json.load(open(s))))
     return runs, missing
+
+
+def seed_table(runs, measures):
+    """The markdown table of a study: per soft fraction (rows) the mean ± standard error over the seeds
+    of each (name, summary key) of MEASURES; its lines (header first) and {(kappa, name): (mean, se)}."""
+    lines = ["| kappa (seeds) | " + " | ".join(m for m, _ in measures) + " |", "|---|" + "---|" * len(measures)]
+    table = {}
+    for k in sorted(runs):
+        cells = []
+        for name, key in measures:
+            m, se, _ = mean_se([s.get(key) for _, s in runs[k]])
+            table[(k, name)] = (m, se)
+            cells.append(f"{m:.4f} ± {se:.4f}" if math.isfinite(se) else f"{m:.4f}")
+        lines.append(f"| {k:g} ({len(runs[k])}) | " + " | ".join(cells) + " |")
+    return lines, table
